@@ -4,7 +4,7 @@
 Runs ``ektBenchViscosity`` (src/benchmarks/ektBenchViscosity) on box meshes of 10^4, 10^5 and
 10^6 cells with synthetic U and p fields whose inertial number spans [1e-6, 2] log-uniformly
 over the cells, for Newtonian, OpenFOAM's BirdCarreau, JopForterrePouliquen (fitted to EKT over
-[1e-6, 2] with ``EKT.fit_jop``), EKTtable at tolerances 1e-4 ... 1e-10, tableFile (a table
+[1e-6, 2] with ``ektfoam.laws.fit_jop``), EKTtable at tolerances 1e-4 ... 1e-10, tableFile (a table
 written by ``ektfoam table``, tolerance 1e-8), EKTdirect, and EKTdirect / EKTtable 1e-8 with
 ``lowIRegularisation BarkerGray``. Every model is timed in the same process, in interleaved
 rounds (order rotated each round, warm-up excluded), with ``strainRate()`` alone and the
@@ -513,7 +513,7 @@ def generated_section(results: dict[str, Any]) -> str:
         f"({m.get('caches') or 'caches unknown'}), "
         f"Python {m['python']}, OpenFOAM {m['openfoam']}; whole run {results['seconds']:.0f} s. "
         f"JopForterrePouliquen: fitted to EKT (e_n {E_N}, mu_p {MU_P}) over I in "
-        f"[{jfp['I_min']:g}, {jfp['I_max']:g}] by `EKT.fit_jop`: mu_s {jfp['mu_s']:.6f}, "
+        f"[{jfp['I_min']:g}, {jfp['I_max']:g}] by `ektfoam.laws.fit_jop`: mu_s {jfp['mu_s']:.6f}, "
         f"mu_2 {jfp['mu_2']:.6f}, I_0 {jfp['I_0']:.6f} (the fit's own max relative error "
         f"{jfp['max_rel_error']:.4f} at I = {jfp['I_at_max']:g}). Command: "
         f"`. bin/ektfoam-env && ./Allwmake && {results['command']}`.",
@@ -639,6 +639,7 @@ def main(argv: list[str] | None = None) -> int:
             return 1
 
     from ektfoam import EKT
+    from ektfoam.laws import fit_jop
 
     t_start = time.perf_counter()
     work = args.workdir or Path(tempfile.mkdtemp(prefix="ektKernelBench."))
@@ -648,7 +649,7 @@ def main(argv: list[str] | None = None) -> int:
         table = work / "ektTable"
         run(["ektfoam", "table", "--e-n", str(E_N), "--mu-p", str(MU_P), "--tolerance", "1e-8",
              "--output", str(table)], work / "log.table")
-        fit = EKT(E_N, MU_P).fit_jop(*I_RANGE)
+        fit = fit_jop(EKT(E_N, MU_P), *I_RANGE)
         jfp = (fit.mu_s, fit.mu_2, fit.I_0)
 
         results: dict[str, Any] = {

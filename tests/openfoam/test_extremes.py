@@ -18,7 +18,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent / "cases"))
 import granular_helpers as gh  # noqa: E402
 
 from ektfoam.model import EKT  # noqa: E402
-from ektfoam.tables import build_ekt_table  # noqa: E402
+from ektfoam.tables import build_ekt_table, write_table  # noqa: E402
 
 I_EXTREMES = np.array([0.0, 1e-14, 1e-8, 1e-3, 0.5, 1.0, 10.0, 1e3])
 P_EXTREMES = [-1e6, -1.0, 0.0, 1e-12, 1.0, 1e9]          # Pa
@@ -48,7 +48,7 @@ def _model(tmp_path: Path, law: str, e_n: float, mu_p: float, reg: str = "cap", 
         extra = f'file "<constant>/ektTable"; e_n {e_n!r}; mu_p {mu_p!r};'
     case = gh.eval_case(tmp_path / name, gh.Model(extra=extra, **kw))
     if law == "tableFile" and _legal(e_n, mu_p):
-        build_ekt_table(EKT(e_n, mu_p), 1e-8).write(case / "constant" / "ektTable")
+        write_table(build_ekt_table(EKT(e_n, mu_p), 1e-8), case / "constant" / "ektTable")
     return case
 
 

@@ -38,6 +38,7 @@ from scipy.optimize import brentq
 
 from ektfoam.cases import extremes as ex
 from ektfoam.model import EKT
+from ektfoam.wellposedness import regularisation
 
 G = 9.81
 H = 0.02                     # inclined layer depth [m]
@@ -83,7 +84,7 @@ def _I_theta_ekt(theta: float) -> float:
 
 
 def _I_theta_barker_gray(theta: float) -> float:
-    reg = M.regularisation()
+    reg = regularisation(M)
     t = math.tan(math.radians(theta))
     I = math.exp(reg.log_A - reg.alpha / t ** 2)       # mu = (alpha/(ln A - ln I))^(1/2)
     assert I < reg.I_join                               # on the branch

@@ -14,7 +14,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent / "cases"))
 import granular_helpers as gh  # noqa: E402
 
 from ektfoam.model import EKT  # noqa: E402
-from ektfoam.tables import Table, build_ekt_table, build_user_table  # noqa: E402
+from ektfoam.tables import Table, build_ekt_table, build_user_table, write_table  # noqa: E402
 
 
 def _case(tmp_path: Path, table: Table | None, e_n=0.7, mu_p=0.5, name="case", entries=None) -> Path:
@@ -22,7 +22,7 @@ def _case(tmp_path: Path, table: Table | None, e_n=0.7, mu_p=0.5, name="case", e
     model = gh.Model(law="tableFile", regularisation="none", reg={}, write_fields=(), extra=extra)
     case = gh.eval_case(tmp_path / name, model)
     if table is not None:
-        table.write(case / "constant" / "ektTable")
+        write_table(table, case / "constant" / "ektTable")
     return case
 
 
@@ -107,7 +107,7 @@ def test_corrupted_table_is_refused(openfoam, tmp_path, table8, name):
         alpha[seg.n // 2] *= 1 + 1e-9
         edited = Table([type(seg)(seg.s0, seg.s1, seg.mu, seg.dmu, alpha, seg.dalpha),
                         *table8.segments[1:]], table8.mu_s, table8.alpha_s, table8.header)
-        edited.write(path)
+        write_table(edited, path)
     else:
         _sub(path, pattern, repl)
     proc = gh.ekteval(case, "-I", "(0.01)", check=False)

@@ -6,7 +6,7 @@ References (docs/wellposedness.md): the criterion of Barker et al. (2015),
 Barker & Gray (2017) branch ``mu = (alpha/(ln A - ln I))^(1/2)`` below I_join. What is checked:
 
 - the C++ constants (neutral point I_N, I_join, alpha, ln A, ...) against the Python reference
-  ``EKT.regularisation()`` (1e-10 relative) and against the values quoted in the doc;
+  ``regularisation(EKT)`` (1e-10 relative) and against the values quoted in the doc;
 - the C++ regularised mu and d mu/d ln I against ``RegularisedEKT`` (1e-12), and facts that need
   no reference code: the closed-form identities of the branch, a finite-difference slope, value
   and slope continuity at the join, C <= 0 everywhere below I_freeze recomputed here from the
@@ -30,6 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent / "cases"))
 import granular_helpers as gh  # noqa: E402
 
 from ektfoam.model import EKT  # noqa: E402
+from ektfoam.wellposedness import regularisation, well_posedness  # noqa: E402
 
 BG = "lowIRegularisation BarkerGray;"
 N_CELLS = 100
@@ -87,7 +88,7 @@ DOC_I_JOIN = {(0.7, 0.0): 1.0137538888e-3, (0.7, 0.5): 5.4420042746e-2}
 @pytest.mark.parametrize("e_n,mu_p", MATERIALS)
 def test_constants_match_python(openfoam, tmp_path, e_n, mu_p, record_property):
     ekt = EKT(e_n, mu_p)
-    reg = ekt.regularisation()
+    reg = regularisation(ekt)
     consts, cols, _ = wellposedness(tmp_path, model(mu_p, e_n), [0.1])
     assert cols == ["I", "mu", "dmu_dlnI", "n", "C", "mu_reg", "dmu_dlnI_reg", "n_reg", "C_reg"]
     ref = {"I_neutral": reg.I_neutral, "I_join": reg.I_join, "alpha": reg.alpha, "log_A": reg.log_A,
@@ -132,7 +133,7 @@ def grid(ekt: EKT, reg) -> np.ndarray:
 @pytest.mark.parametrize("mu_p", [0.0, 0.5])
 def test_regularised_mu_matches_python(openfoam, tmp_path, mu_p, record_property):
     ekt = EKT(0.7, mu_p)
-    reg = ekt.regularisation()
+    reg = regularisation(ekt)
     I = np.concatenate([[0.0], grid(ekt, reg)])
     d = derivatives(tmp_path, model(mu_p), I)
     np.testing.assert_array_equal(d["I"], I)
@@ -231,10 +232,10 @@ def test_table_laws_take_the_same_branch(openfoam, tmp_path, record_property):
     """EKTtable and tableFile (EKT table) go through the same decorator; the join is built on the
     table's own mu and slope (C1 for the curve used), so the constants differ from the exact ones
     by the table's slope error, and the regularised curve is still well posed."""
-    from ektfoam.tables import build_ekt_table
+    from ektfoam.tables import build_ekt_table, write_table
 
     ekt = EKT(0.7, 0.5)
-    reg = ekt.regularisation()
+    reg = regularisation(ekt)
     I = np.geomspace(1e-12, ekt.I_freeze * (1 - 1e-9), 300)
     cases = {"EKTtable": model(law="EKTtable", tolerance=1e-8)}
     table = build_ekt_table(ekt, 1e-8, 1e-8, 2.0)
@@ -243,7 +244,7 @@ def test_table_laws_take_the_same_branch(openfoam, tmp_path, record_property):
     for name, m in cases.items():
         case = gh.eval_case(tmp_path / name, m)
         if name == "tableFile":
-            table.write(case / "constant" / "ektTable")
+            write_table(table, case / "constant" / "ektTable")
         header, cols, rows = gh.parse_ekteval(gh.ekteval(case, "-I", gh.fmt_list(I), "-wellposedness").stdout)
         words = next(h for h in header if h.startswith("# BarkerGray")).split()[2:]
         consts = {k: float(v) for k, v in zip(words[::2], words[1::2])}
@@ -269,7 +270,7 @@ def test_illposed_field_in_pimpleFoam(openfoam, tmp_path, lowI, record_property)
     """illPosed = 1 exactly where the Python criterion of the unregularised EKT curve is > 0, cell
     by cell; wellPosednessC is that C; with BarkerGray nu and muI follow the regularised curve."""
     ekt = EKT(0.7, 0.5)
-    reg = ekt.regularisation()
+    reg = regularisation(ekt)
     m = gh.Model(law="EKTdirect", mu_p=0.5, write_fields=("I", "mu", "illPosed", "wellPosednessC"),
                  reg={"nuMax": 0.05, "nuMin": 1e-5}, extra=f"lowIRegularisation {lowI};")
     case = gh.make_case(tmp_path / lowI, "cavity", m, "pimpleFoam")
@@ -281,7 +282,7 @@ def test_illposed_field_in_pimpleFoam(openfoam, tmp_path, lowI, record_property)
         I = gh.field_or_uniform(case, t, "I", N_CELLS)
         ill = gh.field_or_uniform(case, t, "illPosed", N_CELLS)
         C_of = gh.field_or_uniform(case, t, "wellPosednessC", N_CELLS)
-        wp = ekt.well_posedness(I)
+        wp = well_posedness(ekt, I)
         C_py = np.asarray(wp.C, float)
         assert np.min(np.abs(C_py)) > 1e-10  # no cell sits on the boundary: the flag is unambiguous
         np.testing.assert_array_equal(ill, (C_py > 0).astype(float))
@@ -318,7 +319,7 @@ def test_viscosity_at_rest_is_finite_and_positive(openfoam, tmp_path, regularisa
     """mu(0) = 0 on the branch: nu is formed with max(mu, mu(DBL_MIN)) (~0.05), so a cell at rest
     keeps a stress; states through the solver's kernel (ektEval -state)."""
     m = model(regularisation=regularisation, reg=reg)
-    ekt_reg = EKT(0.7, 0.5).regularisation()
+    ekt_reg = regularisation(EKT(0.7, 0.5))
     mu_rest = float(ekt_reg.mu(DBL_MIN))
     assert mu_rest == pytest.approx(math.sqrt(ekt_reg.alpha / (ekt_reg.log_A - math.log(DBL_MIN))), rel=1e-14)
     p = np.array([1500.0, 1500.0, -10.0, 0.0, 1e6, 20.0])
@@ -361,7 +362,7 @@ def test_wellposedness_columns_without_branch(openfoam, tmp_path):
 def _fails(tmp_path: Path, m: gh.Model, name: str, table=None) -> str:
     case = gh.eval_case(tmp_path / name, m)
     if table is not None:
-        table.write(case / "constant" / "ektTable")
+        write_table(table, case / "constant" / "ektTable")
     proc = gh.ekteval(case, check=False)
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0, out
@@ -369,10 +370,10 @@ def _fails(tmp_path: Path, m: gh.Model, name: str, table=None) -> str:
 
 
 def test_bad_input(openfoam, tmp_path):
-    from ektfoam.tables import build_user_table
+    from ektfoam.tables import build_user_table, write_table
 
     ekt = EKT(0.7, 0.5)
-    reg = ekt.regularisation()
+    reg = regularisation(ekt)
     num = lambda v: f"{v:.10g}"  # noqa: E731 - the messages print 10 digits
 
     jop = gh.Model(law="JopForterrePouliquen", jop=(0.38, 0.64, 0.279), regularisation="none", reg={},
@@ -431,8 +432,8 @@ def test_legal_alternatives_of_the_join(openfoam, tmp_path):
     """alphaBG and I_join select the same join as Python's regularisation(alpha=...) and
     regularisation(I_join=...), and the branch stays well posed."""
     ekt = EKT(0.7, 0.5)
-    for extra, ref in [("alphaBG 1.5;", ekt.regularisation(alpha=1.5)),
-                       ("I_join 0.1;", ekt.regularisation(I_join=0.1))]:
+    for extra, ref in [("alphaBG 1.5;", regularisation(ekt, alpha=1.5)),
+                       ("I_join 0.1;", regularisation(ekt, I_join=0.1))]:
         I = np.geomspace(1e-10, 0.8, 60)
         consts, _, rows = wellposedness(tmp_path, model(extra=f"{BG} {extra}"), I, name=extra.split()[0])
         assert consts["I_join"] == pytest.approx(ref.I_join, rel=1e-10)

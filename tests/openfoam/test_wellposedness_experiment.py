@@ -29,6 +29,7 @@ import pytest
 from scipy.optimize import brentq
 
 from ektfoam import EKT
+from ektfoam.wellposedness import regularisation
 from ektfoam.cases.clone import clone_case, set_entries
 
 TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "wellPosedness"
@@ -71,7 +72,7 @@ def I_theta(curve) -> float:
 def test_finite_and_still_the_bagnold_flow(runs, which):
     r = runs[which]
     ekt = EKT(0.7, 0.5)
-    I = I_theta(ekt.regularisation() if which == "BarkerGray" else ekt)
+    I = I_theta(regularisation(ekt) if which == "BarkerGray" else ekt)
     assert r["I_theta"] == pytest.approx(I, rel=1e-8)
     assert (r["C"] > 0) == (which == "raw")
     assert r["finite"] and np.all(np.isfinite(r["history"]))

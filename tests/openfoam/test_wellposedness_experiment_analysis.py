@@ -22,7 +22,7 @@ from scipy.optimize import brentq
 
 from ektfoam import EKT
 from ektfoam import wellposedness_experiment as wpe
-from ektfoam.wellposedness import criterion
+from ektfoam.wellposedness import criterion, regularisation
 
 TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "wellPosedness"
 
@@ -217,7 +217,7 @@ def test_setup_writes_the_bagnold_state_worked_by_hand(tmp_path, low_I):
     d = wpe.setup_case(case)
     theta, g, h, d_p, phi, ny, D = 21.28, 9.81, 0.02, 1e-3, 1400 / 2500, 32, 2.5
     ekt = EKT(0.7, 0.5)
-    curve = ekt.regularisation() if low_I != "none" else ekt
+    curve = regularisation(ekt) if low_I != "none" else ekt
     t = math.tan(math.radians(theta))
     I = math.exp(brentq(lambda s: float(curve.mu(math.exp(s))) - t, math.log(1e-6), math.log(0.5),
                         xtol=1e-14))

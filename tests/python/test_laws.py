@@ -83,7 +83,7 @@ def test_fit_recovers_a_law_from_its_own_values():
 def test_fit_error_is_honest(mu_p, rng):
     """The reported max error agrees with a denser, different grid evaluated here."""
     m = EKT(0.7, mu_p)
-    fit = m.fit_jop(*rng)
+    fit = fit_jop(m, *rng)
     lo, hi = rng
     I = np.exp(np.random.default_rng(3).uniform(math.log(lo), math.log(hi), 200_000))
     I = np.concatenate([I, [lo, hi]])
@@ -116,7 +116,7 @@ def test_fit_error_is_honest(mu_p, rng):
 )
 def test_fit_rejects_bad_ranges(rng, name):
     with pytest.raises(ValueError, match=name):
-        EKT(0.7, 0.5).fit_jop(*rng)
+        fit_jop(EKT(0.7, 0.5), *rng)
     with pytest.raises(ValueError, match=name):
         check_I_range(*rng)
 
@@ -124,6 +124,6 @@ def test_fit_rejects_bad_ranges(rng, name):
 def test_fit_rejects_bad_counts():
     m = EKT(0.7, 0.5)
     with pytest.raises(ValueError, match="n_fit"):
-        m.fit_jop(1e-3, 1, n_fit=3)
+        fit_jop(m, 1e-3, 1, n_fit=3)
     with pytest.raises(ValueError, match="n_check"):
-        m.fit_jop(1e-3, 1, n_check=2.5)
+        fit_jop(m, 1e-3, 1, n_check=2.5)

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from ektfoam.model import EKT
-from ektfoam.tables import Segment, Table, TableError, build_ekt_table, build_user_table
+from ektfoam.tables import Segment, Table, TableError, build_ekt_table, build_user_table, read_table, write_table
 from ektfoam.tables.table import hermite
 
 
@@ -93,8 +93,8 @@ def test_limits_below_and_above_range(model, table8):
 
 def test_file_round_trip_is_exact(tmp_path, table8):
     path = tmp_path / "ektTable"
-    table8.write(path)
-    back = Table.read(path, expect={"e_n": 0.7, "mu_p": 0.5})
+    write_table(table8, path)
+    back = read_table(path, expect={"e_n": 0.7, "mu_p": 0.5})
     for a, b in zip(table8.segments, back.segments):
         assert a.s0 == b.s0 and a.s1 == b.s1
         for k in ("mu", "dmu", "alpha", "dalpha"):
@@ -125,15 +125,15 @@ CORRUPTIONS = {
 def test_corrupted_tables_fail_clearly(tmp_path, table8, name):
     pattern, repl, message = CORRUPTIONS[name]
     path = tmp_path / "ektTable"
-    table8.write(path)
+    write_table(table8, path)
     _corrupt(path, pattern, repl)
     with pytest.raises(TableError, match=message):
-        Table.read(path, expect={"e_n": 0.7, "mu_p": 0.5})
+        read_table(path, expect={"e_n": 0.7, "mu_p": 0.5})
 
 
 def test_missing_table_file(tmp_path):
     with pytest.raises(FileNotFoundError, match="ektTable"):
-        Table.read(tmp_path / "ektTable")
+        read_table(tmp_path / "ektTable")
 
 
 def test_user_table_reproduces_its_data_and_checks_it():
@@ -165,7 +165,7 @@ def test_cli_writes_a_certified_table(tmp_path):
     r = _cli("--e-n", "0.7", "--mu-p", "0.5", "--tolerance", "1e-6", "--output", str(out))
     assert r.returncode == 0, r.stderr
     assert "certified" in r.stdout
-    t = Table.read(out, expect={"e_n": 0.7, "mu_p": 0.5})
+    t = read_table(out, expect={"e_n": 0.7, "mu_p": 0.5})
     assert t.header["certifiedError"]["mu"] <= 1e-6
 
 

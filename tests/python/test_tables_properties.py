@@ -8,7 +8,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from ektfoam.model import EKT
-from ektfoam.tables import Table, build_ekt_table
+from ektfoam.tables import build_ekt_table, read_table, write_table
 
 materials = st.tuples(st.floats(0.2, 1.0), st.floats(0.0, 2.0)).filter(
     lambda p: 0.0 < p[0] - 1.5 * p[1] * math.exp(-3 * p[1]) < 1.0
@@ -42,8 +42,8 @@ def test_file_round_trip_any_material(tmp_path_factory, material):
     e_n, mu_p = material
     t = build_ekt_table(EKT(e_n, mu_p), 1e-6)
     path = tmp_path_factory.mktemp("t") / "ektTable"
-    t.write(path)
-    back = Table.read(path, expect={"e_n": e_n, "mu_p": mu_p})
+    write_table(t, path)
+    back = read_table(path, expect={"e_n": e_n, "mu_p": mu_p})
     I = np.geomspace(1e-9, 20, 300)
     assert np.array_equal(t.mu(I), back.mu(I))
     assert np.array_equal(t.volume_fraction(I), back.volume_fraction(I))

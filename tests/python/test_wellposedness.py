@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 
 from ektfoam import EKT
 from ektfoam.laws import JopForterrePouliquen
-from ektfoam.wellposedness import criterion, ill_posed_ranges, well_posedness
+from ektfoam.wellposedness import criterion, ill_posed_ranges, regularisation, well_posedness
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from test_model_mpmath import Reference  # noqa: E402
@@ -52,7 +52,7 @@ def case(request):
 
 def test_ill_posed_bounds_match_mpmath(case):
     model, _, I_N, I_49 = case
-    bands = model.ill_posed_ranges()
+    bands = ill_posed_ranges(model)
     assert len(bands) == 2
     (a0, b0), (a1, b1) = bands
     assert a0 == 1e-12 and b1 == model.I_dense
@@ -62,8 +62,8 @@ def test_ill_posed_bounds_match_mpmath(case):
 
 def test_the_seed_notes_orders_of_magnitude():
     """NOTES.md: ill-posed below I ~ 1e-3 (mu_p = 0) and ~ 0.05 (mu_p = 0.5) at e_n = 0.7."""
-    assert 0.9e-3 < EKT(0.7, 0.0).ill_posed_ranges()[0][1] < 1.1e-3
-    assert 0.045 < EKT(0.7, 0.5).ill_posed_ranges()[0][1] < 0.06
+    assert 0.9e-3 < ill_posed_ranges(EKT(0.7, 0.0))[0][1] < 1.1e-3
+    assert 0.045 < ill_posed_ranges(EKT(0.7, 0.5))[0][1] < 0.06
 
 
 @pytest.mark.parametrize("I", [1e-8, 1e-3, 0.03, 0.2, 0.6])
@@ -72,20 +72,20 @@ def test_C_and_n_match_mpmath(case, I):
     with mp.workdps(50):
         x = ref.solve(I)
         C, n, _, _ = ref_C(ref, mp.log(x))
-    wp = model.well_posedness(I)
+    wp = well_posedness(model, I)
     assert float(wp.n) == pytest.approx(float(n), rel=1e-10, abs=1e-20)
     assert float(wp.C) == pytest.approx(float(C), rel=1e-10, abs=1e-14)
 
 
 def test_limits_of_C():
     m = EKT(0.7, 0.5)
-    assert m.well_posedness(0.0).C == m.mu_s**2  # n = 0: C = mu^2
-    assert m.well_posedness(0.0).n == 0.0
+    assert well_posedness(m, 0.0).C == m.mu_s**2  # n = 0: C = mu^2
+    assert well_posedness(m, 0.0).n == 0.0
     I = np.geomspace(m.I_freeze * (1 + 1e-9), 1e3, 20)
-    assert np.all(m.well_posedness(I).C == m.mu_inf**2)
+    assert np.all(well_posedness(m, I).C == m.mu_inf**2)
     # at the kink both one-sided values
-    assert m.well_posedness(m.I_freeze, side="above").C == m.mu_inf**2
-    assert m.well_posedness(m.I_freeze, side="below").C < 0
+    assert well_posedness(m, m.I_freeze, side="above").C == m.mu_inf**2
+    assert well_posedness(m, m.I_freeze, side="below").C < 0
 
 
 def test_criterion_formula():
@@ -102,7 +102,7 @@ def test_ranges_are_consistent_with_sampled_C():
     m = EKT(0.7, 0.1)
     bands = ill_posed_ranges(m, 1e-10, 5.0, per_decade=16)
     I = np.geomspace(1e-10, 5.0, 5001)
-    C = m.well_posedness(I).C
+    C = well_posedness(m, I).C
     inside = np.zeros_like(I, dtype=bool)
     for a, b in bands:
         inside |= (I >= a) & (I <= b)
@@ -118,7 +118,7 @@ def test_ranges_are_consistent_with_sampled_C():
 )
 def test_ranges_reject(args, name):
     with pytest.raises(ValueError, match=name):
-        EKT(0.7, 0.5).ill_posed_ranges(*args)
+        ill_posed_ranges(EKT(0.7, 0.5), *args)
 
 
 def test_ranges_reject_bad_density():
@@ -131,7 +131,7 @@ def test_ranges_reject_bad_density():
 def test_regularised_branch_rebuilt_from_the_reference(mu_p):
     """alpha = mu_j^2/(2 n_j), A = I_j exp(1/(2 n_j)) with mu_j, n_j from the mpmath reference."""
     m = EKT(0.7, mu_p)
-    reg = m.regularisation()
+    reg = regularisation(m)
     with mp.workdps(50):
         ref = Reference(0.7, mu_p)
         x = ref.solve(reg.I_join)
@@ -150,7 +150,7 @@ def test_regularised_branch_rebuilt_from_the_reference(mu_p):
 @pytest.mark.parametrize("mu_p", [0.0, 0.1, 0.5, 2.0])
 def test_regularised_curve_is_well_posed_and_C1(mu_p):
     m = EKT(0.7, mu_p)
-    reg = m.regularisation()
+    reg = regularisation(m)
     I = np.concatenate([[0.0], np.geomspace(1e-300, m.I_freeze, 20000)])
     C = np.asarray(reg.well_posedness(I).C)
     assert np.all(C <= 1e-15)
@@ -175,7 +175,7 @@ def test_regularised_curve_is_well_posed_and_C1(mu_p):
 
 
 def test_regularised_derivative_against_differences():
-    reg = EKT(0.7, 0.5).regularisation()
+    reg = regularisation(EKT(0.7, 0.5))
     s = np.log(np.geomspace(1e-12, reg.I_join * 0.9, 30))
     h = 1e-4
     d = (reg.mu(np.exp(s + h)) - reg.mu(np.exp(s - h))) / (2 * h)
@@ -184,22 +184,20 @@ def test_regularised_derivative_against_differences():
 
 def test_regularisation_options_and_errors():
     m = EKT(0.7, 0.5)
-    reg = m.regularisation()
-    assert m.regularisation() is reg  # cached default
-    assert m.regularised_mu(1e-6) == reg.mu(1e-6)
-    assert m.regularised_dmu_dlnI(1e-6) == reg.dmu_dlnI(1e-6)
-    r2 = m.regularisation(I_join=0.1)
+    reg = regularisation(m)
+    assert regularisation(m) is reg  # cached default
+    r2 = regularisation(m, I_join=0.1)
     assert r2.I_join == 0.1 and r2.alpha < reg.alpha
-    r3 = m.regularisation(alpha=1.5)
+    r3 = regularisation(m, alpha=1.5)
     assert r3.alpha == pytest.approx(1.5, rel=1e-12) and r3.I_join > reg.I_join
     with pytest.raises(ValueError, match="I_join"):
-        m.regularisation(I_join=1e-3)  # inside the ill-posed band
+        regularisation(m, I_join=1e-3)  # inside the ill-posed band
     with pytest.raises(ValueError, match="I_join"):
-        m.regularisation(I_join=0.95)  # above I_freeze
+        regularisation(m, I_join=0.95)  # above I_freeze
     with pytest.raises(ValueError, match="alpha"):
-        m.regularisation(alpha=2.5)
+        regularisation(m, alpha=2.5)
     with pytest.raises(ValueError, match="not both"):
-        m.regularisation(I_join=0.1, alpha=1.5)
+        regularisation(m, I_join=0.1, alpha=1.5)
     with pytest.raises(ValueError, match="I"):
         reg.mu(-1.0)
 
@@ -218,8 +216,8 @@ def test_property_low_band_then_well_posed(en, mu_p):
     bands = ill_posed_ranges(m, 1e-12, m.I_freeze)
     assert bands[0][0] == 1e-12
     I_N = bands[0][1]
-    assert m.well_posedness(I_N * (1 - 1e-8)).C > 0 > m.well_posedness(I_N * (1 + 1e-8)).C
-    reg = m.regularisation()
+    assert well_posedness(m, I_N * (1 - 1e-8)).C > 0 > well_posedness(m, I_N * (1 + 1e-8)).C
+    reg = regularisation(m)
     I = np.geomspace(1e-200, reg.I_join, 400)
     assert np.all(np.asarray(reg.well_posedness(I).C) <= 1e-15)
     assert 0 < reg.alpha < 2

@@ -78,9 +78,10 @@ def solver_seconds(log: Path) -> float:
 
 
 def _jop_coeffs() -> dict[str, Any]:
+    from .laws import fit_jop
     from .model import EKT
 
-    fit = EKT(0.7, 0.5).fit_jop(*JOP_RANGE)
+    fit = fit_jop(EKT(0.7, 0.5), *JOP_RANGE)
     # the closed form has no volume fraction: it cannot write one
     return {"law": "JopForterrePouliquen", "mu_s": float(fit.mu_s), "mu_2": float(fit.mu_2),
             "I_0": float(fit.I_0), "writeFields": ["I", "mu"]}

@@ -17,6 +17,7 @@ import numpy as np
 
 from . import theory
 from .model import EKT
+from .wellposedness import ill_posed_ranges, regularisation, well_posedness
 
 __all__ = ["add_arguments", "run", "make_figures", "FIGURES", "DEFAULT_MU_P"]
 
@@ -151,8 +152,6 @@ def fig_nu_of_I(e_n: float, mu_ps: Sequence[float]):
 
 
 def fig_wellposedness_band(e_n: float, mu_ps: Sequence[float]):
-    from .wellposedness import ill_posed_ranges
-
     fig, ax = _figure()
     mp = np.concatenate([[0.0], np.geomspace(1e-3, 3.0, 45)])
     for en, st in zip(sorted({e_n, 0.5, 0.9}), _STYLES):
@@ -182,7 +181,7 @@ def fig_wellposedness_C(e_n: float, mu_ps: Sequence[float]):
     I = np.geomspace(1e-6, 1.5, 800)
     for m, st in zip(mu_ps, _STYLES):
         model = EKT(e_n, m)
-        C = model.well_posedness(I).C
+        C = well_posedness(model, I).C
         ax.semilogx(I, C, ls=st, label=rf"$\mu_p = {m:g}$")
     ax.axhline(0.0, color="k", lw=0.8)
     ax.set_xlabel(r"inertial number $I$ [-]")
@@ -197,7 +196,7 @@ def fig_regularised_mu(e_n: float, mu_ps: Sequence[float]):
     I = np.geomspace(1e-12, 1.0, 800)
     for m, st in zip([v for v in mu_ps if v in (0.0, 0.5)] or list(mu_ps[:2]), _STYLES):
         model = EKT(e_n, m)
-        reg = model.regularisation()
+        reg = regularisation(model)
         (line,) = ax.semilogx(I, model.mu(I), ls=st, lw=1.0, label=rf"EKT, $\mu_p = {m:g}$")
         ax.semilogx(I, reg.mu(I), ls=st, lw=2.2, alpha=0.6, color=line.get_color(),
                     label=rf"regularised ($\alpha = {reg.alpha:.2g}$, $I_j = {reg.I_join:.3g}$)")

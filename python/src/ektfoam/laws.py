@@ -182,7 +182,7 @@ def fit_jop(curve: "EKT", I_min: float, I_max: float, *, n_fit: int = 400, n_che
     Examples
     --------
     >>> from ektfoam import EKT
-    >>> fit = EKT(0.7, 0.5).fit_jop(1e-3, 0.5)
+    >>> fit = fit_jop(EKT(0.7, 0.5), 1e-3, 0.5)
     >>> fit.max_rel_error < 0.05
     True
     """

@@ -21,17 +21,13 @@ converges in one or two steps from a cubic Hermite initial guess.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Literal, NamedTuple
+from typing import Literal, NamedTuple
 
 import numpy as np
 import numpy.typing as npt
 
 from . import theory
 from .theory import NU_DENSE, NU_FREEZE, NU_RCP, FloatOrArray, _as_float_array, _scalar_out
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .laws import JopFit
-    from .wellposedness import RegularisedEKT, WellPosedness
 
 __all__ = ["EKT", "EKTState"]
 
@@ -152,7 +148,6 @@ class EKT:
         self.I_freeze: float = float(self.inertial_number(NU_FREEZE))
         self.I_dense: float = float(self.inertial_number(NU_DENSE))
         self._s_freeze = math.log(self.I_freeze)
-        self._reg_default: "RegularisedEKT | None" = None
         self._build_guess_table()
 
     def __repr__(self) -> str:
@@ -751,46 +746,3 @@ class EKT:
         nua = self._check_nu(nu)
         rigid, Ls = self._Lstar_terms(nua)
         return _scalar_out(np.where(rigid, (self.R / Ls) ** (1.0 / 3.0), math.sqrt(self.R)))
-
-    # ------------------------------------------------------------------ delegations
-    def fit_jop(self, I_min: float, I_max: float, *, n_fit: int = 400, n_check: int = 20001) -> "JopFit":
-        """Least-squares fit of the Jop-Forterre-Pouliquen law to this curve on [I_min, I_max].
-
-        See :func:`ektfoam.laws.fit_jop`.
-        """
-        from .laws import fit_jop
-
-        return fit_jop(self, I_min, I_max, n_fit=n_fit, n_check=n_check)
-
-    def well_posedness(self, I: npt.ArrayLike, *, side: Side = "below") -> "WellPosedness":
-        """Barker et al. (2015) criterion ``(C, n)`` at I; see :func:`ektfoam.wellposedness.well_posedness`."""
-        from .wellposedness import well_posedness
-
-        return well_posedness(self, I, side=side)
-
-    def ill_posed_ranges(self, I_min: float = 1e-12, I_max: float | None = None) -> list[tuple[float, float]]:
-        """Intervals of I in [I_min, I_max] where C > 0; see :func:`ektfoam.wellposedness.ill_posed_ranges`."""
-        from .wellposedness import ill_posed_ranges
-
-        return ill_posed_ranges(self, I_min, I_max)
-
-    def regularisation(self, I_join: float | None = None, *, alpha: float | None = None) -> "RegularisedEKT":
-        """The C1 Barker-Gray (2017) low-I branch; see :class:`ektfoam.wellposedness.RegularisedEKT`.
-
-        Without arguments: the default (alpha = 1.9), built once and cached.
-        """
-        from .wellposedness import RegularisedEKT
-
-        if I_join is None and alpha is None:
-            if self._reg_default is None:
-                self._reg_default = RegularisedEKT(self)
-            return self._reg_default
-        return RegularisedEKT(self, I_join, alpha=alpha)
-
-    def regularised_mu(self, I: npt.ArrayLike) -> FloatOrArray:
-        """mu of the default regularised curve (:meth:`regularisation`) at I."""
-        return self.regularisation().mu(I)
-
-    def regularised_dmu_dlnI(self, I: npt.ArrayLike) -> FloatOrArray:
-        """d mu / d ln I of the default regularised curve (:meth:`regularisation`) at I."""
-        return self.regularisation().dmu_dlnI(I)

@@ -21,6 +21,7 @@ The formula and the proof that it is well posed are in ``docs/wellposedness.md``
 from __future__ import annotations
 
 import math
+import weakref
 from typing import TYPE_CHECKING, Any, NamedTuple, Sequence
 
 import numpy as np
@@ -38,6 +39,7 @@ __all__ = [
     "well_posedness",
     "ill_posed_ranges",
     "RegularisedEKT",
+    "regularisation",
     "bounds_table",
 ]
 
@@ -221,7 +223,7 @@ def ill_posed_ranges(
     --------
     >>> from ektfoam import EKT
     >>> m = EKT(0.7, 0.5)
-    >>> bands = m.ill_posed_ranges()
+    >>> bands = ill_posed_ranges(m)
     >>> len(bands), bands[0][0], bands[1] == (m.I_freeze, m.I_dense)
     (2, 1e-12, True)
     """
@@ -298,7 +300,7 @@ class RegularisedEKT:
     Examples
     --------
     >>> from ektfoam import EKT
-    >>> reg = EKT(0.7, 0.5).regularisation()
+    >>> reg = RegularisedEKT(EKT(0.7, 0.5))
     >>> float(reg.mu(0.0)), round(reg.alpha, 12)
     (0.0, 1.9)
     """
@@ -406,6 +408,30 @@ class RegularisedEKT:
         return _wp_from(self.mu(I), self.dmu_dlnI(I))
 
 
+_DEFAULTS: "weakref.WeakKeyDictionary[Any, RegularisedEKT]" = weakref.WeakKeyDictionary()
+
+
+def regularisation(model: "EKT", I_join: float | None = None, *, alpha: float | None = None) -> RegularisedEKT:
+    """The C1 Barker-Gray (2017) low-I branch of ``model``; see :class:`RegularisedEKT`.
+
+    Without ``I_join`` or ``alpha``: the default (alpha = 1.9), built once per model and
+    cached (it costs a root search of the ill-posed band).
+
+    Examples
+    --------
+    >>> from ektfoam import EKT
+    >>> m = EKT(0.7, 0.5)
+    >>> regularisation(m) is regularisation(m)
+    True
+    """
+    if I_join is not None or alpha is not None:
+        return RegularisedEKT(model, I_join, alpha=alpha)
+    reg = _DEFAULTS.get(model)
+    if reg is None:
+        reg = _DEFAULTS[model] = RegularisedEKT(model)
+    return reg
+
+
 def bounds_table(e_n: float, mu_p_values: Sequence[float]) -> list[dict[str, float]]:
     """Per material: the ill-posed bounds and the default regularisation constants.
 
@@ -428,7 +454,7 @@ def bounds_table(e_n: float, mu_p_values: Sequence[float]) -> list[dict[str, flo
     rows = []
     for mp in mu_p_values:
         m = EKT(e_n, mp)
-        reg = m.regularisation()
+        reg = regularisation(m)
         rows.append(
             {
                 "mu_p": float(mp), "nu_s": m.nu_s, "mu_s": m.mu_s, "I_neutral": reg.I_neutral,

@@ -362,9 +362,10 @@ class Material:
     def curve(self) -> Any:
         """The curve the solver uses: :class:`EKT` or its Barker-Gray regularisation."""
         from .model import EKT
+        from .wellposedness import regularisation
 
         m = EKT(self.e_n, self.mu_p)
-        return m.regularisation() if self.low_I == BARKER_GRAY else m
+        return regularisation(m) if self.low_I == BARKER_GRAY else m
 
     @property
     def label(self) -> str:

@@ -620,10 +620,11 @@ def bagnold_reference(spec: Spec, d: float = 1e-3, phi: float = 1400 / 2500, h: 
     (EKT e_n = 0.7, mu_p = 0.5, or its Barker-Gray regularised curve)."""
     from ..model import EKT
     from ..validation import bagnold
+    from ..wellposedness import regularisation
 
     m = EKT(0.7, 0.5)
     if spec.barker_gray:
-        reg = m.regularisation()
+        reg = regularisation(m)
         I = bagnold.inertial_number(reg.mu, spec.theta, mu_s=float(reg.mu(1e-300)), mu_inf=m.mu_inf,
                                     I_min=1e-300)
     else:
@@ -636,6 +637,7 @@ def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
     """Kind-specific measurements of a finished run and a one-line result for the table."""
     from ..model import EKT
     from ..validation.inclined_plane import mean_velocity_history
+    from ..wellposedness import regularisation
 
     out: dict[str, float] = {}
     if not run.ended:
@@ -657,7 +659,7 @@ def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
         out["top_u"] = float(ux[np.argmax(y)])
         out["I_max"] = float(np.max(f["I"]))
         tan = math.tan(math.radians(spec.theta))
-        below = tan < (float(m.regularisation().mu(1e-300)) if spec.barker_gray else m.mu_s)
+        below = tan < (float(regularisation(m).mu(1e-300)) if spec.barker_gray else m.mu_s)
         if spec.kind == "rest" and not spec.barker_gray and spec.reg != "none":
             kind, value = creep_reference(spec, m.mu_s)
             if kind == "nusselt":

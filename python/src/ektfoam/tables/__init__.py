@@ -6,6 +6,7 @@ evaluate exactly the same formula.
 """
 from .table import FORMAT_REVISION, Segment, Table, TableError
 from .build import build_ekt_table, build_user_table, certify
+from .io import read_table, write_table
 
 __all__ = [
     "FORMAT_REVISION",
@@ -15,4 +16,6 @@ __all__ = [
     "build_ekt_table",
     "build_user_table",
     "certify",
+    "read_table",
+    "write_table",
 ]

@@ -49,6 +49,7 @@ def _read_csv(path: Path):
 
 def run(args: argparse.Namespace) -> int:
     from .build import build_ekt_table, build_user_table
+    from .io import write_table
 
     if args.study:
         from .study import run_study
@@ -69,7 +70,7 @@ def run(args: argparse.Namespace) -> int:
             raise ValueError("--e-n and --mu-p are required (or --csv for a user's curve)")
         table = build_ekt_table(EKT(args.e_n, args.mu_p), args.tolerance, args.I_min, args.I_max,
                                 below=args.below)
-    table.write(args.output)
+    write_table(table, args.output)
     err = table.header["certifiedError"]
     print(f"wrote {args.output}: law {table.header['law']}, I in [{table.I_min:g}, {table.I_max:g}], "
           f"{table.n_nodes} nodes in {len(table.segments)} segments, {table.nbytes / 1024:.1f} kB")

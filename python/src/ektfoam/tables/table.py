@@ -198,15 +198,3 @@ class Table:
         return self._evaluate(I, "alpha")
 
     alpha = volume_fraction
-
-    # -- file ----------------------------------------------------------------
-    def write(self, path) -> None:
-        from .io import write_table
-
-        write_table(self, path)
-
-    @classmethod
-    def read(cls, path, *, expect: Mapping[str, float] | None = None) -> "Table":
-        from .io import read_table
-
-        return read_table(path, expect=expect)

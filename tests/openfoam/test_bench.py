@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from ektfoam.bench import Variant, run_variant, variants
+from ektfoam.studies.bench import Variant, run_variant, variants
 from ektfoam.model import EKT
 from ektfoam.validation.plane_shear import read_setup
 

@@ -1,7 +1,7 @@
 """Solver runs at the extremes (issue 8): the tutorials pushed to the ends of their range.
 
 Clones of tutorials/planeShear, tutorials/inclinedPlane/pimpleFoam and
-tutorials/columnCollapse, set up by ``ektfoam.cases.extremes`` (the run matrix of
+tutorials/columnCollapse, set up by ``ektfoam.studies.extremes`` (the run matrix of
 docs/extremes.md). Every run must end (``End``, no FOAM FATAL), hold only finite values in
 every field of every written time, and stay below a velocity bound justified next to each
 test; the viscosity must stay in ``[nuMin, nuMax]`` (cap) or finite and positive.
@@ -36,7 +36,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from ektfoam.cases import extremes as ex
+from ektfoam.studies import extremes as ex
 from ektfoam.model import EKT
 from ektfoam.wellposedness import regularisation
 

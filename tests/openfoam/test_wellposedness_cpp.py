@@ -30,6 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent / "cases"))
 import granular_helpers as gh  # noqa: E402
 
 from ektfoam.model import EKT  # noqa: E402
+from ektfoam.tables import write_table  # noqa: E402
 from ektfoam.wellposedness import regularisation, well_posedness  # noqa: E402
 
 BG = "lowIRegularisation BarkerGray;"
@@ -232,7 +233,7 @@ def test_table_laws_take_the_same_branch(openfoam, tmp_path, record_property):
     """EKTtable and tableFile (EKT table) go through the same decorator; the join is built on the
     table's own mu and slope (C1 for the curve used), so the constants differ from the exact ones
     by the table's slope error, and the regularised curve is still well posed."""
-    from ektfoam.tables import build_ekt_table, write_table
+    from ektfoam.tables import build_ekt_table
 
     ekt = EKT(0.7, 0.5)
     reg = regularisation(ekt)
@@ -370,7 +371,7 @@ def _fails(tmp_path: Path, m: gh.Model, name: str, table=None) -> str:
 
 
 def test_bad_input(openfoam, tmp_path):
-    from ektfoam.tables import build_user_table, write_table
+    from ektfoam.tables import build_user_table
 
     ekt = EKT(0.7, 0.5)
     reg = regularisation(ekt)

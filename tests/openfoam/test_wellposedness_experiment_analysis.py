@@ -21,8 +21,9 @@ import scipy.linalg
 from scipy.optimize import brentq
 
 from ektfoam import EKT
-from ektfoam import wellposedness_experiment as wpe
-from ektfoam.wellposedness import criterion, regularisation
+from ektfoam.cli import main as ektfoam_main
+from ektfoam.studies import wellposedness as wpe
+from ektfoam.wellposedness import criterion, growth_factor, regularisation, second_order_estimate, short_wave_growth
 
 TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "wellPosedness"
 
@@ -70,18 +71,18 @@ def test_growth_factor_is_the_linearised_eigenvalue(mu, n, phi_deg):
     w = linearised_rates(mu, n, math.radians(phi_deg))
     assert w.size == 1 and abs(w[0].imag) < 1e-12
     s = math.sin(2.0 * math.radians(phi_deg))
-    assert wpe.growth_factor(mu, n, s) == pytest.approx(w[0].real, rel=1e-10, abs=1e-13)
+    assert growth_factor(mu, n, s) == pytest.approx(w[0].real, rel=1e-10, abs=1e-13)
 
 
 def test_short_wave_growth_positive_exactly_where_C_positive():
     for mu in np.linspace(0.02, 0.9, 23):
         for n in np.linspace(0.0, 0.6, 25):
-            lam, s = wpe.short_wave_growth(float(mu), float(n))
+            lam, s = short_wave_growth(float(mu), float(n))
             C = float(criterion(mu, n))
             if abs(C) > 1e-9:
                 assert (lam > 0) == (C > 0), (mu, n, lam, C)
             # the maximum over orientations is not below any sampled orientation
-            grid = wpe.growth_factor(float(mu), float(n), np.linspace(-1, 1, 801))
+            grid = growth_factor(float(mu), float(n), np.linspace(-1, 1, 801))
             assert lam >= grid.max() - 1e-15
             assert -1.0 <= s <= 1.0
 
@@ -91,17 +92,17 @@ def test_short_wave_growth_on_the_neutral_curve_and_small_mu():
     for n in (0.001, 0.01, 0.05, 0.2):
         mu = 2.0 * math.sqrt(n * (1.0 - n)) / (1.0 - 0.5 * n)
         assert abs(float(criterion(mu, n))) < 1e-14
-        assert abs(wpe.short_wave_growth(mu, n)[0]) < 1e-12
+        assert abs(short_wave_growth(mu, n)[0]) < 1e-12
     # n = 0: lambda(s) = s (mu - s)/(1 - mu s), maximal near s = mu/2 with mu^2/4 (1 + O(mu^2))
-    lam, s = wpe.short_wave_growth(0.01, 0.0)
+    lam, s = short_wave_growth(0.01, 0.0)
     assert lam == pytest.approx(0.01 ** 2 / 4, rel=1e-4)
     assert s == pytest.approx(0.005, rel=1e-3)
 
 
 def test_second_order_estimate_by_hand():
     mu, n = 0.3895, 0.0065
-    kd, s, c = wpe.second_order_estimate(mu, n)
-    lam = wpe.growth_factor(mu, n, s)
+    kd, s, c = second_order_estimate(mu, n)
+    lam = growth_factor(mu, n, s)
     a = (1 - n) * (1 - s * s) / (1 - mu * (1 - n / 2) * s)
     # the maximum of 4 q (lam - a q), q = sin^2(k dy/2), is at q = lam/(2a), value lam^2/a
     assert math.sin(kd / 2) ** 2 == pytest.approx(lam / (2 * a), rel=1e-12)
@@ -110,14 +111,14 @@ def test_second_order_estimate_by_hand():
     assert c == pytest.approx(np.max(4 * q * (lam - a * q)), rel=1e-6)
     assert 20 < 2 * math.pi / kd < 30 and 0.15 < s < 0.25
     # a well-posed state has no growing discrete wave
-    assert all(math.isnan(v) for v in wpe.second_order_estimate(0.39, 0.04))
+    assert all(math.isnan(v) for v in second_order_estimate(0.39, 0.04))
 
 
 def test_short_wave_growth_bad_input():
     with pytest.raises(ValueError, match="mu = 1.5"):
-        wpe.short_wave_growth(1.5, 0.1)
+        short_wave_growth(1.5, 0.1)
     with pytest.raises(ValueError, match="n = -0.1"):
-        wpe.short_wave_growth(0.3, -0.1)
+        short_wave_growth(0.3, -0.1)
 
 
 def test_stream_function_perturbation_is_solenoidal_and_meets_the_walls():
@@ -250,7 +251,7 @@ def test_bad_experiment_entries_name_the_entry(tmp_path, key, value, match):
     set_entries(case / "constant" / "experiment", {key: value})
     with pytest.raises(ValueError, match=match):
         wpe.read_experiment(case)
-    assert wpe.main(["setup", str(case)]) == 1
+    assert ektfoam_main(["wellposedness-experiment", "setup", str(case)]) == 1
 
 
 def test_bad_low_I_value_is_an_error(tmp_path):
@@ -263,5 +264,5 @@ def test_bad_low_I_value_is_an_error(tmp_path):
 
 
 def test_cli_rejects_bad_resolutions(capsys):
-    assert wpe.main(["run", "--resolutions", "2", "--no-regularised"]) == 1
+    assert ektfoam_main(["wellposedness-experiment", "run", "--resolutions", "2", "--no-regularised"]) == 1
     assert "at least 4 cells" in capsys.readouterr().err

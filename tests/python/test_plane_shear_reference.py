@@ -14,7 +14,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ektfoam.validation import plane_shear as ps
-from ektfoam.validation.sweep import target_inertial_numbers
+from ektfoam.studies.sweep import target_inertial_numbers
 
 
 def test_inertial_number_by_hand():

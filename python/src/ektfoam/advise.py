@@ -107,6 +107,8 @@ def _jop_fit(m, I_lo: float, I_hi: float) -> dict[str, float]:
     (mu_2 - mu_s)/I_0 fixed: a straight line. Such a fit is re-expressed with
     I_0 = 100 I_hi (the same slope), usable numbers whose error is measured again here.
     """
+    from .laws import fit_jop
+
     fit = fit_jop(m, I_lo, I_hi)
     mu_s, mu_2, I_0 = float(fit.mu_s), float(fit.mu_2), float(fit.I_0)
     if not (math.isfinite(I_0) and I_0 <= 100 * I_hi and math.isfinite(mu_2)):
@@ -122,7 +124,6 @@ def _jop_fit(m, I_lo: float, I_hi: float) -> dict[str, float]:
 
 
 def advise(case: str | Path, accuracy: float = 1e-3, time: str | None = None) -> Advice:
-    from .laws import fit_jop
     from .model import EKT
     from .tables import build_ekt_table
 

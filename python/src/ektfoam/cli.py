@@ -11,21 +11,25 @@ import argparse
 import importlib
 import sys
 
+from .errors import CommandError
+
 #: sub-command -> (module, one-line help)
 COMMANDS: dict[str, tuple[str, str]] = {
     "figures": ("ektfoam.figures", "PNG figures of the seed theory's curves (Figs. 2-8)"),
     "table": ("ektfoam.tables.command", "write a certified mu(I), nu(I) lookup table for the C++ model"),
     "validate": ("ektfoam.validation.command", "validate a finished tutorial case against theory"),
-    "sweep": ("ektfoam.validation.sweep", "numerical rheometer: run a plane-shear case at many wall speeds"),
-    "collapse-sweep": ("ektfoam.validation.collapse_sweep",
+    "sweep": ("ektfoam.studies.sweep", "numerical rheometer: run a plane-shear case at many wall speeds"),
+    "collapse-sweep": ("ektfoam.studies.collapse_sweep",
                        "granular column collapse at several aspect ratios vs Lube/Lajeunesse"),
     "advise": ("ektfoam.advise", "report the I range a case visits and the cheapest adequate law"),
-    "bench": ("ektfoam.bench", "whole-case speed/accuracy trade study"),
+    "bench": ("ektfoam.studies.bench", "whole-case speed/accuracy trade study"),
+    "table-study": ("ektfoam.studies.table_sizes", "table node count and memory versus certified error (docs)"),
+    "extremes": ("ektfoam.studies.extremes", "solver runs at the extremes: run matrix, table and figure (docs)"),
+    "wellposedness-experiment": ("ektfoam.studies.wellposedness.command",
+                                 "perturbation growth under mesh refinement (set up, perturb, analyse, run)"),
+    "wellposedness-table": ("ektfoam.studies.wellposedness_table",
+                            "Markdown table of the ill-posed bounds and Barker-Gray constants (docs)"),
 }
-
-
-class CommandError(Exception):
-    """Bad input to a sub-command: printed as one line, exit code 2."""
 
 
 def _available() -> dict[str, tuple[str, str]]:

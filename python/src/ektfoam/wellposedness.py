@@ -41,6 +41,9 @@ __all__ = [
     "RegularisedEKT",
     "regularisation",
     "bounds_table",
+    "growth_factor",
+    "short_wave_growth",
+    "second_order_estimate",
 ]
 
 
@@ -432,6 +435,151 @@ def regularisation(model: "EKT", I_join: float | None = None, *, alpha: float | 
     return reg
 
 
+# --------------------------------------------------------------------------------------
+# Short-wave (frozen-coefficient) growth rate of the linearised equations
+# (docs/wellposedness-experiment.md): sigma = nu k^2 lambda(s), > 0 exactly where C > 0
+# --------------------------------------------------------------------------------------
+
+def growth_factor(mu: float, n: float, s: np.ndarray | float) -> np.ndarray | float:
+    """Dimensionless short-wave growth rate ``lambda(s) = sigma / (nu k^2)``.
+
+    .. math::
+
+        \\lambda(s) = -\\frac{n - \\beta s + (1 - n) s^2}{1 - \\beta s}, \\qquad
+        \\beta = \\mu \\left(1 - \\frac{n}{2}\\right), \\quad s = \\sin 2\\phi
+
+    Parameters
+    ----------
+    mu : float
+        Stress ratio of the base flow [-], ``0 <= mu < 1``.
+    n : float
+        ``I mu'(I)/mu`` of the base flow [-], ``0 <= n < 1``.
+    s : float or ndarray
+        ``sin 2 phi`` [-], in [-1, 1]; ``phi`` is the angle of the wave vector to the flow.
+
+    Examples
+    --------
+    With ``mu = 0`` and ``n = 1`` (``nu`` independent of the strain rate and of the
+    pressure: a Newtonian fluid) every short wave decays at ``nu k^2``:
+
+    >>> float(growth_factor(0.0, 1.0, 0.3))
+    -1.0
+    """
+    beta = mu * (1.0 - 0.5 * n)
+    s = np.asarray(s, dtype=float)
+    out = -(n - beta * s + (1.0 - n) * s * s) / (1.0 - beta * s)
+    return float(out) if out.ndim == 0 else out
+
+
+def short_wave_growth(mu: float, n: float) -> tuple[float, float]:
+    """The largest short-wave growth factor over orientations: ``(lambda_max, s_max)``.
+
+    ``sigma_max = nu k^2 lambda_max``: positive (short waves grow, at a rate that increases
+    without bound with ``k``: ill-posed) exactly where Barker et al. (2015)'s
+    ``C = 4 n^2 - 4 n + mu^2 (1 - n/2)^2 > 0``.
+
+    Parameters
+    ----------
+    mu : float
+        Stress ratio [-], in [0, 1).
+    n : float
+        ``I mu'/mu`` [-], in [0, 1].
+
+    Returns
+    -------
+    (float, float)
+        ``lambda_max`` [-] and the ``s = sin 2 phi`` where it is reached.
+
+    Raises
+    ------
+    ValueError
+        ``mu`` or ``n`` out of range.
+
+    Examples
+    --------
+    A constant friction (``n = 0``) is ill-posed; for small ``mu`` the maximum is near
+    ``mu^2/4`` at ``s = mu/2``:
+
+    >>> lam, s = short_wave_growth(0.01, 0.0)
+    >>> round(lam / (0.01**2 / 4), 3), round(s / 0.005, 3)
+    (1.0, 1.0)
+    """
+    from scipy.optimize import minimize_scalar
+
+    if not (0.0 <= mu < 1.0) or not math.isfinite(mu):
+        raise ValueError(f"mu = {mu!r}: the stress ratio must be in [0, 1)")
+    if not (0.0 <= n <= 1.0) or not math.isfinite(n):
+        raise ValueError(f"n = {n!r}: I mu'/mu must be in [0, 1]")
+    s = np.linspace(-1.0, 1.0, 4001)
+    lam = growth_factor(mu, n, s)
+    k = int(np.argmax(lam))
+    lo, hi = s[max(k - 1, 0)], s[min(k + 1, s.size - 1)]
+    res = minimize_scalar(lambda x: -growth_factor(mu, n, x), bounds=(lo, hi), method="bounded",
+                          options={"xatol": 1e-14})
+    best = (float(lam[k]), float(s[k]))
+    if res.success and -res.fun >= best[0]:
+        best = (float(-res.fun), float(res.x))
+    return best
+
+
+def second_order_estimate(mu: float, n: float) -> tuple[float, float, float]:
+    r"""Fastest growing wave of a second-order collocated finite-volume scheme (an estimate).
+
+    In the short-wave problem the growth factor ``lambda(s)`` is what is left of a near
+    cancellation: the viscous term ``-nu k^2`` against the strain-rate dependence of ``nu``,
+    ``+(1 - n) cos^2(2 phi) nu k^2/(1 - beta s)``. On a uniform mesh of spacing ``dy`` the
+    first is discretised by the compact Laplacian, symbol ``k_L^2 = 4 sin^2(k dy/2)/dy^2``,
+    the second through cell-centre gradients and face interpolation, symbol
+    ``k_G^2 = sin^2(k dy)/dy^2 = k_L^2 cos^2(k dy/2)`` (waves along one mesh direction).
+    Then
+
+    .. math::
+
+        \sigma \approx \nu k_L^2 \left[\lambda(s) - a(s) \sin^2\frac{k\,dy}{2}\right],
+        \qquad a(s) = \frac{(1 - n)(1 - s^2)}{1 - \beta s},
+
+    so the scheme damps every wave with ``sin^2(k dy/2) > lambda/a`` (for the raw EKT state
+    of the tutorial: fewer than 17 cells per wavelength) and grows fastest the one at
+    ``sin^2(k dy/2) = lambda/(2a)``, where ``sigma dy^2/nu = lambda^2/a``: a fixed number of
+    cells per wavelength, so the fastest discrete rate grows as ``1/dy^2``. The pressure coupling, the walls and the
+    variation of ``nu`` across the layer are left out: an estimate, to compare with the runs.
+
+    Returns
+    -------
+    (float, float, float)
+        ``k dy`` of the fastest wave, its ``s``, and ``c`` with ``sigma_max ~ c nu / dy^2``
+        (``nan`` values when the curve is well posed there).
+
+    Examples
+    --------
+    >>> kd, s, c = second_order_estimate(0.3895, 0.0065)   # raw EKT at I = 0.0196
+    >>> round(2 * math.pi / kd, 1), round(s, 2), round(c * 1e3, 2)
+    (24.4, 0.2, 1.12)
+    """
+    from scipy.optimize import minimize_scalar
+
+    beta = mu * (1.0 - 0.5 * n)
+
+    def best(sv: float) -> float:
+        lam = growth_factor(mu, n, sv)
+        if lam <= 0:
+            return 0.0
+        a = (1.0 - n) * (1.0 - sv * sv) / (1.0 - beta * sv)
+        return lam * lam / a
+
+    lam, s0 = short_wave_growth(mu, n)
+    if lam <= 0:
+        return float("nan"), float("nan"), float("nan")
+    res = minimize_scalar(lambda sv: -best(sv), bounds=(max(-1.0, s0 - 0.5), min(1.0, s0 + 0.5)),
+                          method="bounded", options={"xatol": 1e-12})
+    sv = float(res.x) if -res.fun >= best(s0) else s0
+    lam_s = growth_factor(mu, n, sv)
+    a = (1.0 - n) * (1.0 - sv * sv) / (1.0 - beta * sv)
+    q = lam_s / (2.0 * a)
+    return 2.0 * math.asin(math.sqrt(min(q, 1.0))), sv, lam_s * lam_s / a
+
+
+
 def bounds_table(e_n: float, mu_p_values: Sequence[float]) -> list[dict[str, float]]:
     """Per material: the ill-posed bounds and the default regularisation constants.
 
@@ -463,22 +611,3 @@ def bounds_table(e_n: float, mu_p_values: Sequence[float]) -> list[dict[str, flo
             }
         )
     return rows
-
-
-def _markdown(rows: list[dict[str, float]]) -> str:
-    head = ("| mu_p | nu_s | mu_s | I_N: ill-posed below | I_freeze: ill-posed above | I_join | mu(I_join) "
-            "| A | mu_reg < mu_s below I = | mu_reg(1e-6) |")
-    lines = [head, "|" + "---|" * 10]
-    for r in rows:
-        lines.append(
-            f"| {r['mu_p']:g} | {r['nu_s']:.4f} | {r['mu_s']:.4f} | {r['I_neutral']:.6e} | {r['I_freeze']:.6f} | "
-            f"{r['I_join']:.6e} | {r['mu_join']:.5f} | {r['A']:.4e} | {r['I_below_mu_s']:.3e} | {r['mu_reg_1e-6']:.4f} |"
-        )
-    return "\n".join(lines)
-
-
-if __name__ == "__main__":  # pragma: no cover - regenerates the table of docs/wellposedness.md
-    import sys
-
-    en = float(sys.argv[1]) if len(sys.argv) > 1 else 0.7
-    print(_markdown(bounds_table(en, [0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 0.75, 1.0, 2.0, 3.0])))

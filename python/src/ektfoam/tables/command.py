@@ -1,10 +1,11 @@
-"""``ektfoam table``: write a certified lookup table, convert a user's curve, or run the study.
+"""``ektfoam table``: write a certified lookup table or convert a user's curve.
+
+The table-size study is ``ektfoam table-study`` (:mod:`ektfoam.studies.table_sizes`).
 
 Examples
 --------
 ektfoam table --e-n 0.7 --mu-p 0.5 --tolerance 1e-8 --output constant/ektTable
 ektfoam table --csv dem.csv --tolerance 1e-4 --output constant/ektTable
-ektfoam table --study --output docs
 """
 from __future__ import annotations
 
@@ -28,9 +29,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--csv", type=Path,
                         help="convert a user's curve: CSV with columns I, mu[, phi] (header line optional)")
     parser.add_argument("--output", type=Path,
-                        help="table file to write (e.g. constant/ektTable); with --study, the docs folder")
-    parser.add_argument("--study", action="store_true",
-                        help="node count and memory versus certified error for tolerances 1e-4..1e-10")
+                        help="table file to write (e.g. constant/ektTable)")
 
 
 def _read_csv(path: Path):
@@ -51,11 +50,6 @@ def run(args: argparse.Namespace) -> int:
     from .build import build_ekt_table, build_user_table
     from .io import write_table
 
-    if args.study:
-        from .study import run_study
-
-        run_study(args.output or Path("docs"))
-        return 0
     if args.output is None:
         raise ValueError("--output is required (the table file to write, e.g. constant/ektTable)")
     if args.csv is not None:

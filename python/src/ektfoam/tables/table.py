@@ -5,7 +5,6 @@ See ``docs/tables.md`` for the specification shared with the C++ reader.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 

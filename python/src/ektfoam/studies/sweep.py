@@ -34,11 +34,11 @@ from typing import Any
 
 import numpy as np
 
-from ..cases import clone, read
-from ..cases.runner import CaseError, run_application
-from . import plane_shear
-from .report import all_passed
-from .spec import read_spec
+from ektfoam.cases import clone, read
+from ektfoam.cases.runner import CaseError, run_application
+from ektfoam.validation import plane_shear
+from ektfoam.validation.report import all_passed
+from ektfoam.validation.spec import read_spec
 
 __all__ = ["SweepPoint", "target_inertial_numbers", "prepare_point", "run_point", "sweep",
            "format_sweep", "plot_sweep", "add_arguments", "run"]

@@ -1,10 +1,11 @@
 """Table study: node count and memory versus certified error, for several tolerances.
 
-``ektfoam table --study --output docs`` writes ``docs/tables-study.md`` and
+``ektfoam table-study --output docs`` writes ``docs/tables-study.md`` and
 ``docs/figures/tables-study.png``.
 """
 from __future__ import annotations
 
+import argparse
 import os
 import tempfile
 import time
@@ -16,8 +17,8 @@ I_MIN, I_MAX = 1e-8, 10.0
 
 
 def study_rows(tolerances=TOLERANCES, materials=MATERIALS):
-    from ..model import EKT
-    from .build import build_ekt_table
+    from ektfoam.model import EKT
+    from ektfoam.tables.build import build_ekt_table
 
     try:
         from tqdm import tqdm
@@ -55,7 +56,7 @@ def run_study(outdir: Path) -> None:
     rows = study_rows()
     md = ["# Table study: size versus certified error", "",
           f"I in [{I_MIN:g}, {I_MAX:g}], cubic Hermite in ln I (docs/tables.md). "
-          "Made by `ektfoam table --study --output docs`.", "",
+          "Made by `ektfoam table-study --output docs`.", "",
           "| e_n | mu_p | tolerance | nodes | segments | memory [kB] | certified err mu | certified err alpha | build [s] |",
           "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
@@ -83,3 +84,13 @@ def run_study(outdir: Path) -> None:
     fig.savefig(tmp, dpi=120, format="png")
     os.replace(tmp, outdir / "figures" / "tables-study.png")
     print("\n".join(md[4:-2]))
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--output", type=Path, default=Path("docs"),
+                        help="the docs folder: tables-study.md and figures/tables-study.png (default docs)")
+
+
+def run(args: argparse.Namespace) -> int:
+    run_study(args.output)
+    return 0

@@ -25,12 +25,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ..cases.clone import clone_case
-from . import column_collapse as cc
+from ektfoam.cases.clone import clone_case
+from ektfoam.errors import CommandError
+from ektfoam.studies import TUTORIALS
+from ektfoam.validation import column_collapse as cc
 
 __all__ = ["SweepRun", "run_one", "sweep", "table", "plot", "add_arguments", "run"]
 
-TUTORIAL = Path(__file__).resolve().parents[4] / "tutorials" / "columnCollapse"
+TUTORIAL = TUTORIALS / "columnCollapse"
 
 
 @dataclass
@@ -74,7 +76,7 @@ def run_one(src: Path, dst: Path, a: float, cells: int | None, parallel: bool = 
 
 
 def _ncells(case: Path) -> int:
-    from ..cases.read import cell_centres
+    from ektfoam.cases.read import cell_centres
 
     return int(cell_centres(case, "0").shape[1])
 
@@ -177,8 +179,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..cli import CommandError
-
     if not (Path(args.case) / "constant" / "columnParameters").is_file():
         raise CommandError(f"{args.case}: not a columnCollapse case (no constant/columnParameters)")
     if any(not (a > 0 and math.isfinite(a)) for a in args.aspect):
@@ -193,21 +193,3 @@ def run(args: argparse.Namespace) -> int:
     plot(runs, Path(args.output) / "columnCollapse_sweep.png")
     return 0 if all(r.returncode == 0 for r in runs) else 1
 
-
-def main(argv: list[str] | None = None) -> int:
-    """``python -m ektfoam.validation.collapse_sweep`` (the same as ``ektfoam collapse-sweep``)."""
-    import sys
-
-    from ..cli import CommandError
-
-    parser = argparse.ArgumentParser(prog="ektfoam collapse-sweep", description=__doc__.split("\n\n")[0])
-    add_arguments(parser)
-    try:
-        return run(parser.parse_args(argv))
-    except (CommandError, ValueError, FileNotFoundError) as exc:
-        print(f"ektfoam collapse-sweep: error: {exc}", file=sys.stderr)
-        return 2
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

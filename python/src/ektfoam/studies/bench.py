@@ -35,7 +35,8 @@ from typing import Any
 
 import numpy as np
 
-from .cases.clone import clone_case, set_entries
+from ektfoam.cases.clone import clone_case, set_entries
+from ektfoam.studies import REPO
 
 #: the fitted range of the closed-form variant
 JOP_RANGE = (1e-3, 1.0)
@@ -78,8 +79,8 @@ def solver_seconds(log: Path) -> float:
 
 
 def _jop_coeffs() -> dict[str, Any]:
-    from .laws import fit_jop
-    from .model import EKT
+    from ektfoam.laws import fit_jop
+    from ektfoam.model import EKT
 
     fit = fit_jop(EKT(0.7, 0.5), *JOP_RANGE)
     # the closed form has no volume fraction: it cannot write one
@@ -169,8 +170,8 @@ def prepare(variant: Variant, root: Path, dst: Path) -> Path:
 
 
 def _error_plane_shear(case: Path) -> float:
-    from .model import EKT
-    from .validation.plane_shear import read_result, read_setup
+    from ektfoam.model import EKT
+    from ektfoam.validation.plane_shear import read_result, read_setup
 
     st = read_setup(case)
     res = read_result(case)
@@ -180,7 +181,7 @@ def _error_plane_shear(case: Path) -> float:
 
 
 def _error_inclined_plane(case: Path) -> float:
-    from .validation import inclined_plane as ipv
+    from ektfoam.validation import inclined_plane as ipv
 
     c = ipv.read_case(case)
     ekt = dict(c.transport)
@@ -199,7 +200,7 @@ ERRORS: dict[str, Callable[[Path], float]] = {
 
 def run_variant(variant: Variant, root: Path, work: Path, repeats: int = 1,
                 timeout: float = 1800) -> Result:
-    from .cases.read import read_log
+    from ektfoam.cases.read import read_log
 
     dst = work / f"{variant.case}-{variant.group}-{variant.name}".replace(" ", "_").replace("/", "")
     solver, walls = [], []
@@ -221,7 +222,7 @@ def run_variant(variant: Variant, root: Path, work: Path, repeats: int = 1,
         solver.append(solver_seconds(case / "log.pimpleFoam"))
         if proc.returncode != 0:
             note = "tutorial validation failed (error still measured against EKT)"
-    from .cases.read import latest_time, vector_field
+    from ektfoam.cases.read import latest_time, vector_field
 
     n = vector_field(case, latest_time(case), "U").shape[1]  # reconstructed when parallel
     err = ERRORS[variant.case](case)
@@ -313,13 +314,13 @@ def run(args: argparse.Namespace) -> int:
 
     from tqdm import tqdm
 
-    from .cases.runner import openfoam_available
+    from ektfoam.cases.runner import openfoam_available
 
     if not openfoam_available():
         raise ValueError("no OpenFOAM environment with pimpleFoam: source bin/ektfoam-env first")
     if args.repeats < 1:
         raise ValueError(f"--repeats = {args.repeats}: must be >= 1")
-    root = Path(os.environ.get("EKTFOAM_ROOT", Path(__file__).resolve().parents[3]))
+    root = Path(os.environ.get("EKTFOAM_ROOT", REPO))
     vs = [v for v in variants(args.quick) if args.only in (None, v.case)]
     work = args.work or Path(tempfile.mkdtemp(prefix="ektfoam-bench-"))
     results = []

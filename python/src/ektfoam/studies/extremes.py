@@ -15,7 +15,7 @@ For every run :func:`summarise` reports what the tests check: the solver ended
 (PyFoam's analyzers, :func:`step_statistics`) the number of steps, the time-step sizes, the
 Courant numbers and the linear-solver and PIMPLE iterations per step.
 
-``python -m ektfoam.cases.extremes --work DIR [--docs docs]`` runs the matrix of
+``ektfoam extremes --work DIR [--docs docs]`` runs the matrix of
 docs/extremes.md and rewrites its table (between the ``extremes-table`` markers) and the
 figure ``docs/figures/extremes_runs.png``; ``--reuse`` re-summarises finished clones.
 """
@@ -34,8 +34,9 @@ from typing import Any
 
 import numpy as np
 
-from .clone import clone_case, set_entries
-from .runner import CaseError, run_application
+from ektfoam.cases.clone import clone_case, set_entries
+from ektfoam.cases.runner import CaseError, run_application
+from ektfoam.studies import REPO, TUTORIALS
 
 __all__ = [
     "REPO",
@@ -65,11 +66,10 @@ __all__ = [
     "matrix",
     "markdown_table",
     "plot",
-    "main",
+    "add_arguments",
+    "run",
 ]
 
-REPO = Path(__file__).resolve().parents[4]
-TUTORIALS = REPO / "tutorials"
 
 
 # --- the log ---------------------------------------------------------------------------------
@@ -434,7 +434,7 @@ def inclined_plane_case(dst: Path, theta: float, *, ny: int = 32, end_time: floa
 def plane_shear_case(dst: Path, *, coeffs: Mapping[str, Any] = {}, remove: Sequence[str] = (),
                      controls: Mapping[str, Any] = {}) -> Path:
     """A prepared clone of tutorials/planeShear (restore 0, blockMesh): the layer at rest."""
-    from .clone import restore_0
+    from ektfoam.cases.clone import restore_0
 
     case = clone_case(TUTORIALS / "planeShear", dst, overwrite=True)
     if controls:
@@ -455,7 +455,7 @@ def column_case(dst: Path, *, cells: int = 8, end_time: float | None = None,
     """
     case = clone_case(TUTORIALS / "columnCollapse", dst, overwrite=True)
     params = case / "constant" / "columnParameters"
-    from .read import dictionary
+    from ektfoam.cases.read import dictionary
 
     p = dictionary(params)
     set_entries(params, {"endTime": 0})
@@ -481,8 +481,8 @@ def typical_collapse_viscosity(case: Path = TUTORIALS / "columnCollapse") -> dic
     material. Read from the case's source files (constant/columnParameters, constant/g,
     constant/transportProperties): works on the tutorial itself, before any run.
     """
-    from ..model import EKT
-    from .read import dictionary
+    from ektfoam.cases.read import dictionary
+    from ektfoam.model import EKT
 
     par = dictionary(case / "constant" / "columnParameters")
     g = float(np.linalg.norm(np.asarray(dictionary(case / "constant" / "g")["value"], float)))
@@ -578,7 +578,7 @@ def last_fields(run: ExtremeRun, *names: str) -> dict[str, np.ndarray]:
 
 def cell_y(run: ExtremeRun) -> np.ndarray:
     """Cell-centre heights [m] (OpenFOAM's centroids from the ``C`` field)."""
-    from .read import cell_centres
+    from ektfoam.cases.read import cell_centres
 
     for t in run.scan.times:
         if (run.case / t / "C").is_file():
@@ -618,9 +618,9 @@ def creep_reference(spec: Spec, mu: float, h: float = 0.02) -> tuple[str, float]
 def bagnold_reference(spec: Spec, d: float = 1e-3, phi: float = 1400 / 2500, h: float = 0.02) -> dict[str, float]:
     """I_theta and the Bagnold mean and surface velocities of the inclined-plane material
     (EKT e_n = 0.7, mu_p = 0.5, or its Barker-Gray regularised curve)."""
-    from ..model import EKT
-    from ..validation import bagnold
-    from ..wellposedness import regularisation
+    from ektfoam.model import EKT
+    from ektfoam.validation import bagnold
+    from ektfoam.wellposedness import regularisation
 
     m = EKT(0.7, 0.5)
     if spec.barker_gray:
@@ -635,9 +635,9 @@ def bagnold_reference(spec: Spec, d: float = 1e-3, phi: float = 1400 / 2500, h: 
 
 def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
     """Kind-specific measurements of a finished run and a one-line result for the table."""
-    from ..model import EKT
-    from ..validation.inclined_plane import mean_velocity_history
-    from ..wellposedness import regularisation
+    from ektfoam.model import EKT
+    from ektfoam.validation.inclined_plane import mean_velocity_history
+    from ektfoam.wellposedness import regularisation
 
     out: dict[str, float] = {}
     if not run.ended:
@@ -699,7 +699,7 @@ def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
                      f"{ref['mean']:.3g} ({out['mean_u'] / ref['mean'] - 1:+.1%}), I_theta {ref['I']:.3g}, "
                      f"I max {out['I_max']:.2g}; bulk mu/tan - 1 = {out['mu_bulk_dev']:.1e}")
     if spec.kind == "shear":
-        from .read import cell_centres
+        from ektfoam.cases.read import cell_centres
 
         t = run.scan.times[-1]
         y = cell_centres(run.case, t)[1]
@@ -713,7 +713,7 @@ def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
         return out, (f"steady at t = {float(t):.3g} s; max deviation from the linear profile "
                      f"{out['profile_dev']:.1e} U_w")
     if spec.kind == "column":
-        from ..validation import column_collapse as cc
+        from ektfoam.validation import column_collapse as cc
 
         dep = cc.analyse(run.case)
         out["runout"], out["height"] = dep.runout, dep.final_height
@@ -830,7 +830,7 @@ def plot(runs: Sequence[ExtremeRun], specs: Sequence[Spec], path: Path) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from ..validation.inclined_plane import mean_velocity_history
+    from ektfoam.validation.inclined_plane import mean_velocity_history
 
     by = {s.name: s for s in specs}
     fig, ax = plt.subplots(2, 2, figsize=(12, 9))
@@ -854,13 +854,13 @@ def plot(runs: Sequence[ExtremeRun], specs: Sequence[Spec], path: Path) -> Path:
             line, = a.plot(ux, y / 0.02, ".-", ms=3, label=s.name.replace("rest 20 ", ""))
             if s.barker_gray:
                 ref = bagnold_reference(s)
-                from ..validation import bagnold
+                from ektfoam.validation import bagnold
 
                 yy = np.linspace(0, 0.02, 100)
                 a.plot(bagnold.bagnold_velocity(yy, 0.02, s.theta, ref["I"], 1e-3, 0.56), yy / 0.02, ":",
                        color=line.get_color())
             elif s.reg != "none":
-                from ..model import EKT
+                from ektfoam.model import EKT
 
                 kind, v = creep_reference(s, EKT(0.7, 0.5).mu_s)
                 yy = np.linspace(0, 0.02, 100)
@@ -899,15 +899,17 @@ def plot(runs: Sequence[ExtremeRun], specs: Sequence[Spec], path: Path) -> Path:
 BEGIN, END = "<!-- extremes-table:begin -->", "<!-- extremes-table:end -->"
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Run the matrix, print the table, rewrite it in docs/extremes.md, write the figure."""
-    ap = argparse.ArgumentParser(prog="python -m ektfoam.cases.extremes", description=main.__doc__)
+def add_arguments(ap: argparse.ArgumentParser) -> None:
+    """``ektfoam extremes``: run the matrix, print the table, rewrite it in docs/extremes.md, write the figure."""
     ap.add_argument("--work", type=Path, required=True, help="folder for the clones (created)")
     ap.add_argument("--docs", type=Path, default=None, help="docs folder to update (extremes.md, figures/)")
     ap.add_argument("--only", nargs="*", default=None, help="names of the specs to run (default: all)")
     ap.add_argument("--reuse", action="store_true",
                     help="summarise a case folder that already holds the solver log instead of running it")
-    args = ap.parse_args(argv)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the matrix, print the table, rewrite it in docs/extremes.md, write the figure."""
     specs = [s for s in matrix() if args.only is None or s.name in args.only]
     runs = []
     for s in specs:
@@ -933,7 +935,3 @@ def main(argv: Sequence[str] | None = None) -> int:
         a, b = text.index(BEGIN) + len(BEGIN), text.index(END)
         md.write_text(text[:a] + "\n" + table + "\n" + text[b:])
     return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -5,6 +5,7 @@ C++ viscosity model, the lookup tables, the tutorial validations -- is checked a
 Table I functions are in :mod:`ektfoam.theory`; closed-form laws in :mod:`ektfoam.laws`;
 the well-posedness analysis in :mod:`ektfoam.wellposedness`.
 """
+
 from __future__ import annotations
 
 from importlib.metadata import PackageNotFoundError, version

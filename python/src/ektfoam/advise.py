@@ -13,6 +13,7 @@ p clamped to pMin). For a requested accuracy it then prices the choices:
 and reports how many cells each regularisation setting touched and which optional
 ``writeFields`` the case computes without needing them.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -35,8 +36,12 @@ DIAGNOSTIC_FIELDS = ("I", "mu", "alpha", "L", "pressure")
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("case", type=Path, help="OpenFOAM case with at least one written time")
-    parser.add_argument("--accuracy", type=float, default=1e-3,
-                        help="required max relative error of mu over the visited I range (default 1e-3)")
+    parser.add_argument(
+        "--accuracy",
+        type=float,
+        default=1e-3,
+        help="required max relative error of mu over the visited I range (default 1e-3)",
+    )
     parser.add_argument("--time", default=None, help="time directory to analyse (default: latest)")
     parser.add_argument("--json", type=Path, default=None, help="also write the report as JSON here")
 
@@ -90,8 +95,12 @@ def strain_rate(case: Path, time: str, ncells: int) -> np.ndarray:
     import fluidfoam
 
     if not (case / time / "grad(U)").is_file():
-        subprocess.run(["postProcess", "-case", str(case), "-func", "grad(U)", "-time", time],
-                       check=True, capture_output=True, text=True)
+        subprocess.run(
+            ["postProcess", "-case", str(case), "-func", "grad(U)", "-time", time],
+            check=True,
+            capture_output=True,
+            text=True,
+        )
     g = np.asarray(fluidfoam.readtensor(str(case), time, "grad(U)", verbose=False), float).reshape(9, -1)
     if g.shape[1] == 1:
         g = np.repeat(g, ncells, axis=1)
@@ -111,7 +120,7 @@ def _jop_fit(m, I_lo: float, I_hi: float) -> dict[str, float]:
 
     fit = fit_jop(m, I_lo, I_hi)
     mu_s, mu_2, I_0 = float(fit.mu_s), float(fit.mu_2), float(fit.I_0)
-    if not (math.isfinite(I_0) and I_0 <= 100 * I_hi and math.isfinite(mu_2)):
+    if not (math.isfinite(I_0) and 100 * I_hi >= I_0 and math.isfinite(mu_2)):
         slope = (mu_2 - mu_s) / I_0 if math.isfinite(I_0) and I_0 > 0 else 0.0
         if not math.isfinite(slope):
             slope = 0.0
@@ -177,16 +186,26 @@ def advise(case: str | Path, accuracy: float = 1e-3, time: str | None = None) ->
     jop = _jop_fit(m, I_lo, I_hi)
     jop_ok = jop["max_rel_error"] <= accuracy
     table = build_ekt_table(m, max(accuracy, 1e-13), I_lo, I_hi)
-    tab = {"I_min": I_lo, "I_max": I_hi, "tolerance": accuracy, "nodes": table.n_nodes,
-           "kB": table.nbytes / 1024, "certified_mu": table.header["certifiedError"]["mu"]}
+    tab = {
+        "I_min": I_lo,
+        "I_max": I_hi,
+        "tolerance": accuracy,
+        "nodes": table.n_nodes,
+        "kB": table.nbytes / 1024,
+        "certified_mu": table.header["certifiedError"]["mu"],
+    }
     if jop_ok:
-        rec = (f"law JopForterrePouliquen; mu_s {jop['mu_s']:.9g}; mu_2 {jop['mu_2']:.9g}; "
-               f"I_0 {jop['I_0']:.9g}; (max error {jop['max_rel_error']:.2e} <= {accuracy:g} "
-               f"over I in [{I_lo:.3g}, {I_hi:.3g}])")
+        rec = (
+            f"law JopForterrePouliquen; mu_s {jop['mu_s']:.9g}; mu_2 {jop['mu_2']:.9g}; "
+            f"I_0 {jop['I_0']:.9g}; (max error {jop['max_rel_error']:.2e} <= {accuracy:g} "
+            f"over I in [{I_lo:.3g}, {I_hi:.3g}])"
+        )
     else:
-        rec = (f"law EKTtable; tolerance {accuracy:g}; I_min {I_lo:.3g}; I_max {I_hi:.3g}; "
-               f"({table.n_nodes} nodes, {table.nbytes / 1024:.1f} kB; the JFP fit misses it: "
-               f"{jop['max_rel_error']:.2e})")
+        rec = (
+            f"law EKTtable; tolerance {accuracy:g}; I_min {I_lo:.3g}; I_max {I_hi:.3g}; "
+            f"({table.n_nodes} nodes, {table.nbytes / 1024:.1f} kB; the JFP fit misses it: "
+            f"{jop['max_rel_error']:.2e})"
+        )
 
     # regularisation: how many granular cells each setting changes
     reg = str(coeffs.get("regularisation", "cap"))
@@ -197,13 +216,18 @@ def advise(case: str | Path, accuracy: float = 1e-3, time: str | None = None) ->
     if reg == "cap":
         nu_max = _num(coeffs, parent, "nuMax", math.inf)
         nu_min = _num(coeffs, parent, "nuMin", 0.0)
-        info.update(nuMax=nu_max, nuMin=nu_min, cells_at_cap=int(np.sum(raw[granular] >= nu_max)),
-                    cells_at_floor=int(np.sum(raw[granular] <= nu_min)))
+        info.update(
+            nuMax=nu_max,
+            nuMin=nu_min,
+            cells_at_cap=int(np.sum(raw[granular] >= nu_max)),
+            cells_at_floor=int(np.sum(raw[granular] <= nu_min)),
+        )
     elif reg == "additive":
         delta = _num(coeffs, parent, "delta")
-        reg_nu = mu_I * p_used / (rho * np.sqrt(gd ** 2 + delta ** 2))
-        info.update(delta=delta, cells_changed_beyond_accuracy=int(np.sum(
-            (np.abs(reg_nu / raw - 1) > accuracy)[granular])))
+        reg_nu = mu_I * p_used / (rho * np.sqrt(gd**2 + delta**2))
+        info.update(
+            delta=delta, cells_changed_beyond_accuracy=int(np.sum((np.abs(reg_nu / raw - 1) > accuracy)[granular]))
+        )
     elif reg == "Papanastasiou":
         mm = _num(coeffs, parent, "m")
         factor = -np.expm1(-mm * gd)
@@ -225,18 +249,32 @@ def advise(case: str | Path, accuracy: float = 1e-3, time: str | None = None) ->
             # the validation module names the writeFields it reads (their keys)
             used_by_validation = set(getattr(module, "DEFAULT_FIELDS", {}))
     write_fields = {
-        f: ("read by ektfoam validate (" + str(kind) + ")" if f in used_by_validation
-            else "not needed: a diagnostic only, computed per cell at every correct(); drop it")
+        f: (
+            "read by ektfoam validate (" + str(kind) + ")"
+            if f in used_by_validation
+            else "not needed: a diagnostic only, computed per cell at every correct(); drop it"
+        )
         for f in wf
     }
     return Advice(
-        case=str(case), time=time, cells=n, granular_cells=int(granular.sum()),
-        I_range=(lo, hi), I_percentiles=pct, cells_I_zero=int(np.sum(Ig == 0)),
+        case=str(case),
+        time=time,
+        cells=n,
+        granular_cells=int(granular.sum()),
+        I_range=(lo, hi),
+        I_percentiles=pct,
+        cells_I_zero=int(np.sum(Ig == 0)),
         p_range_Pa=(float(p_pa[granular].min()), float(p_pa[granular].max())),
         cells_p_floored=int(floored[granular].sum()),
         strain_rate_range=(float(gd[granular].min()), float(gd[granular].max())),
-        accuracy=accuracy, law_in_case=str(coeffs.get("law", "?")), jop=jop, jop_adequate=jop_ok,
-        table=tab, recommendation=rec, regularisation=info, write_fields=write_fields,
+        accuracy=accuracy,
+        law_in_case=str(coeffs.get("law", "?")),
+        jop=jop,
+        jop_adequate=jop_ok,
+        table=tab,
+        recommendation=rec,
+        regularisation=info,
+        write_fields=write_fields,
     )
 
 
@@ -254,7 +292,8 @@ def format_advice(a: Advice) -> str:
         "",
         f"price of each law for max error {a.accuracy:g} in mu over the visited range (the case uses {a.law_in_case})",
         f"  {'law':<22}{'max error':>12}  {'cost per cell':<24}adequate",
-        f"  {'JopForterrePouliquen':<22}{a.jop['max_rel_error']:>12.2e}  {'closed form':<24}{'yes' if a.jop_adequate else 'no'}",
+        f"  {'JopForterrePouliquen':<22}{a.jop['max_rel_error']:>12.2e}  "
+        f"{'closed form':<24}{'yes' if a.jop_adequate else 'no'}",
         f"  {'EKTtable':<22}{a.table['certified_mu']:>12.2e}  "
         f"{str(a.table['nodes']) + ' nodes, ' + format(a.table['kB'], '.1f') + ' kB':<24}yes",
         f"  {'EKTdirect':<22}{0.0:>12.2e}  {'Newton solve':<24}yes",

@@ -5,6 +5,7 @@ Each sub-command lives in its own module exposing ``add_arguments(parser)`` and
 ``ektfoam --help`` stays fast and a broken optional dependency affects only its
 own command.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -19,16 +20,22 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "table": ("ektfoam.tables.command", "write a certified mu(I), nu(I) lookup table for the C++ model"),
     "validate": ("ektfoam.validation.command", "validate a finished tutorial case against theory"),
     "sweep": ("ektfoam.studies.sweep", "numerical rheometer: run a plane-shear case at many wall speeds"),
-    "collapse-sweep": ("ektfoam.studies.collapse_sweep",
-                       "granular column collapse at several aspect ratios vs Lube/Lajeunesse"),
+    "collapse-sweep": (
+        "ektfoam.studies.collapse_sweep",
+        "granular column collapse at several aspect ratios vs Lube/Lajeunesse",
+    ),
     "advise": ("ektfoam.advise", "report the I range a case visits and the cheapest adequate law"),
     "bench": ("ektfoam.studies.bench", "whole-case speed/accuracy trade study"),
     "table-study": ("ektfoam.studies.table_sizes", "table node count and memory versus certified error (docs)"),
     "extremes": ("ektfoam.studies.extremes", "solver runs at the extremes: run matrix, table and figure (docs)"),
-    "wellposedness-experiment": ("ektfoam.studies.wellposedness.command",
-                                 "perturbation growth under mesh refinement (set up, perturb, analyse, run)"),
-    "wellposedness-table": ("ektfoam.studies.wellposedness_table",
-                            "Markdown table of the ill-posed bounds and Barker-Gray constants (docs)"),
+    "wellposedness-experiment": (
+        "ektfoam.studies.wellposedness.command",
+        "perturbation growth under mesh refinement (set up, perturb, analyse, run)",
+    ),
+    "wellposedness-table": (
+        "ektfoam.studies.wellposedness_table",
+        "Markdown table of the ill-posed bounds and Barker-Gray constants (docs)",
+    ),
 }
 
 
@@ -68,10 +75,7 @@ def main(argv: list[str] | None = None) -> int:
     commands = _available()
     # Import only the module of the command asked for (fast --help for the others).
     wanted = next((a for a in argv if not a.startswith("-")), None)
-    if wanted in commands:
-        parser = build_parser({wanted: commands[wanted]})
-    else:
-        parser = build_parser(commands)
+    parser = build_parser({wanted: commands[wanted]}) if wanted in commands else build_parser(commands)
     args = parser.parse_args(argv)
     if args.command is None:
         parser.print_help()

@@ -1,4 +1,5 @@
 """Exception types shared by the sub-commands (a leaf module: it imports nothing of ektfoam)."""
+
 from __future__ import annotations
 
 __all__ = ["CommandError"]

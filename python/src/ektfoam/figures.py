@@ -6,6 +6,7 @@ temporary name in the same folder, then renamed), so an error never leaves half 
 
 Uses matplotlib's object-oriented API with the Agg canvas (no pyplot, no display).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -58,7 +59,7 @@ def fig_shear_rigidity(e_n: float, mu_ps: Sequence[float]):
     fig, ax = _figure()
     mp = np.geomspace(1e-3, 10.0, 400)
     ax.semilogx(mp, theory.shear_rigidity(mp), "k-", label=r"$\nu_s = 0.58 + 0.056\,e^{-4.5\mu_p}$")
-    for m, st in zip(mu_ps, _STYLES):
+    for m, _st in zip(mu_ps, _STYLES):
         if m > 0:
             ax.semilogx([m], [theory.shear_rigidity(m)], "o", ms=5, label=rf"$\mu_p = {m:g}$")
     ax.axhline(theory.NU_S_FRICTIONLESS, color="0.6", lw=0.8, ls=":")
@@ -162,8 +163,9 @@ def fig_wellposedness_band(e_n: float, mu_ps: Sequence[float]):
             freeze.append(model.I_freeze)
         x = np.where(mp == 0.0, 5e-4, mp)  # mu_p = 0 drawn at the left edge
         (line,) = ax.loglog(x, top, ls=st, lw=2.0, label=rf"$e_n = {en:g}$: top of the low-$I$ band")
-        ax.loglog(x, freeze, ls=st, color=line.get_color(), lw=0.8,
-                  label=rf"$e_n = {en:g}$: $I(\nu = 0.49)$, ill-posed above")
+        ax.loglog(
+            x, freeze, ls=st, color=line.get_color(), lw=0.8, label=rf"$e_n = {en:g}$: $I(\nu = 0.49)$, ill-posed above"
+        )
         if en == e_n:
             ax.fill_between(x, 1e-12, top, color=line.get_color(), alpha=0.15, lw=0)
             ax.fill_between(x, freeze, 10.0, color=line.get_color(), alpha=0.15, lw=0)
@@ -198,8 +200,15 @@ def fig_regularised_mu(e_n: float, mu_ps: Sequence[float]):
         model = EKT(e_n, m)
         reg = regularisation(model)
         (line,) = ax.semilogx(I, model.mu(I), ls=st, lw=1.0, label=rf"EKT, $\mu_p = {m:g}$")
-        ax.semilogx(I, reg.mu(I), ls=st, lw=2.2, alpha=0.6, color=line.get_color(),
-                    label=rf"regularised ($\alpha = {reg.alpha:.2g}$, $I_j = {reg.I_join:.3g}$)")
+        ax.semilogx(
+            I,
+            reg.mu(I),
+            ls=st,
+            lw=2.2,
+            alpha=0.6,
+            color=line.get_color(),
+            label=rf"regularised ($\alpha = {reg.alpha:.2g}$, $I_j = {reg.I_join:.3g}$)",
+        )
         ax.semilogx([reg.I_join], [reg.mu_join], "o", color=line.get_color(), ms=4)
     ax.set_xlabel(r"inertial number $I$ [-]")
     ax.set_ylabel(r"stress ratio $\mu$ [-]")
@@ -269,15 +278,31 @@ def make_figures(
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--output", "-o", required=True, metavar="DIR",
-                        help="folder for the PNG files (created if missing), e.g. docs/figures")
-    parser.add_argument("--e-n", type=float, default=0.7, dest="e_n",
-                        help="normal restitution e_n [-] in (0, 1] (default 0.7, as in the paper)")
-    parser.add_argument("--mu-p", type=float, nargs="+", default=list(DEFAULT_MU_P), dest="mu_p",
-                        metavar="MU_P", help="interparticle frictions mu_p [-] >= 0 (default 0 0.1 0.5 1)")
+    parser.add_argument(
+        "--output",
+        "-o",
+        required=True,
+        metavar="DIR",
+        help="folder for the PNG files (created if missing), e.g. docs/figures",
+    )
+    parser.add_argument(
+        "--e-n",
+        type=float,
+        default=0.7,
+        dest="e_n",
+        help="normal restitution e_n [-] in (0, 1] (default 0.7, as in the paper)",
+    )
+    parser.add_argument(
+        "--mu-p",
+        type=float,
+        nargs="+",
+        default=list(DEFAULT_MU_P),
+        dest="mu_p",
+        metavar="MU_P",
+        help="interparticle frictions mu_p [-] >= 0 (default 0 0.1 0.5 1)",
+    )
     parser.add_argument("--dpi", type=int, default=120, help="resolution [dots per inch] (default 120)")
-    parser.add_argument("--only", nargs="+", metavar="NAME", choices=list(FIGURES),
-                        help="write only these figures")
+    parser.add_argument("--only", nargs="+", metavar="NAME", choices=list(FIGURES), help="write only these figures")
 
 
 def run(args: argparse.Namespace) -> int:

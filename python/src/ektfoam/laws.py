@@ -5,6 +5,7 @@ doi:10.1038/nature04801 (glass beads: mu_s = 0.38, mu_2 = 0.64, I_0 = 0.279).
 :func:`fit_jop` fits it to an :class:`ektfoam.EKT` curve on a range of I by least squares in
 relative error and reports the true maximum relative error on a dense logarithmic grid.
 """
+
 from __future__ import annotations
 
 import math
@@ -146,7 +147,7 @@ class JopFit(NamedTuple):
         return JopForterrePouliquen(self.mu_s, self.mu_2, self.I_0)
 
 
-def fit_jop(curve: "EKT", I_min: float, I_max: float, *, n_fit: int = 400, n_check: int = 20001) -> JopFit:
+def fit_jop(curve: EKT, I_min: float, I_max: float, *, n_fit: int = 400, n_check: int = 20001) -> JopFit:
     r"""Fit the Jop-Forterre-Pouliquen law to ``curve.mu`` on [I_min, I_max].
 
     Least squares (``scipy.optimize.least_squares``) of the relative residuals

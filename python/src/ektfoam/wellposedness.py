@@ -18,11 +18,13 @@ J. Fluid Mech. 828, 5-32, doi:10.1017/jfm.2017.428,
 ``I_join`` (C1), which fixes ``alpha = mu_j^2/(2 n_j)`` and ``A = I_join exp(1/(2 n_j))``.
 The formula and the proof that it is well posed are in ``docs/wellposedness.md``.
 """
+
 from __future__ import annotations
 
 import math
 import weakref
-from typing import TYPE_CHECKING, Any, NamedTuple, Sequence
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 import numpy.typing as npt
@@ -139,7 +141,7 @@ def _bands_on(curve: Any, a: float, b: float, side_a: str, side_b: str, per_deca
     """Intervals of [a, b] (C smooth inside) where C > 0; roots refined by brentq in ln I."""
     from scipy.optimize import brentq
 
-    n = max(64, int(math.ceil(per_decade * math.log10(b / a))) + 1)
+    n = max(64, math.ceil(per_decade * math.log10(b / a)) + 1)
     s = np.linspace(math.log(a), math.log(b), n)
     I = np.exp(s)
     I[0], I[-1] = a, b
@@ -188,7 +190,7 @@ def _bisect_inside(g: Any, lo: float, hi: float, positive_at_lo: bool) -> float:
 
 
 def ill_posed_ranges(
-    curve: "EKT", I_min: float = 1e-12, I_max: float | None = None, *, per_decade: int = 64
+    curve: EKT, I_min: float = 1e-12, I_max: float | None = None, *, per_decade: int = 64
 ) -> list[tuple[float, float]]:
     """Intervals of I in [I_min, I_max] where the EKT curve is ill-posed (C > 0).
 
@@ -311,7 +313,7 @@ class RegularisedEKT:
     #: Barker & Gray (2017)'s alpha (their section 6)
     DEFAULT_ALPHA = 1.9
 
-    def __init__(self, model: "EKT", I_join: float | None = None, *, alpha: float | None = None) -> None:
+    def __init__(self, model: EKT, I_join: float | None = None, *, alpha: float | None = None) -> None:
         self.model = model
         bands = ill_posed_ranges(model, 1e-12, model.I_freeze)
         if not bands or bands[0][0] != 1e-12:  # pragma: no cover - C -> mu_s^2 > 0 as I -> 0
@@ -411,10 +413,10 @@ class RegularisedEKT:
         return _wp_from(self.mu(I), self.dmu_dlnI(I))
 
 
-_DEFAULTS: "weakref.WeakKeyDictionary[Any, RegularisedEKT]" = weakref.WeakKeyDictionary()
+_DEFAULTS: weakref.WeakKeyDictionary[Any, RegularisedEKT] = weakref.WeakKeyDictionary()
 
 
-def regularisation(model: "EKT", I_join: float | None = None, *, alpha: float | None = None) -> RegularisedEKT:
+def regularisation(model: EKT, I_join: float | None = None, *, alpha: float | None = None) -> RegularisedEKT:
     """The C1 Barker-Gray (2017) low-I branch of ``model``; see :class:`RegularisedEKT`.
 
     Without ``I_join`` or ``alpha``: the default (alpha = 1.9), built once per model and
@@ -439,6 +441,7 @@ def regularisation(model: "EKT", I_join: float | None = None, *, alpha: float | 
 # Short-wave (frozen-coefficient) growth rate of the linearised equations
 # (docs/wellposedness-experiment.md): sigma = nu k^2 lambda(s), > 0 exactly where C > 0
 # --------------------------------------------------------------------------------------
+
 
 def growth_factor(mu: float, n: float, s: np.ndarray | float) -> np.ndarray | float:
     """Dimensionless short-wave growth rate ``lambda(s) = sigma / (nu k^2)``.
@@ -514,8 +517,9 @@ def short_wave_growth(mu: float, n: float) -> tuple[float, float]:
     lam = growth_factor(mu, n, s)
     k = int(np.argmax(lam))
     lo, hi = s[max(k - 1, 0)], s[min(k + 1, s.size - 1)]
-    res = minimize_scalar(lambda x: -growth_factor(mu, n, x), bounds=(lo, hi), method="bounded",
-                          options={"xatol": 1e-14})
+    res = minimize_scalar(
+        lambda x: -growth_factor(mu, n, x), bounds=(lo, hi), method="bounded", options={"xatol": 1e-14}
+    )
     best = (float(lam[k]), float(s[k]))
     if res.success and -res.fun >= best[0]:
         best = (float(-res.fun), float(res.x))
@@ -570,14 +574,17 @@ def second_order_estimate(mu: float, n: float) -> tuple[float, float, float]:
     lam, s0 = short_wave_growth(mu, n)
     if lam <= 0:
         return float("nan"), float("nan"), float("nan")
-    res = minimize_scalar(lambda sv: -best(sv), bounds=(max(-1.0, s0 - 0.5), min(1.0, s0 + 0.5)),
-                          method="bounded", options={"xatol": 1e-12})
+    res = minimize_scalar(
+        lambda sv: -best(sv),
+        bounds=(max(-1.0, s0 - 0.5), min(1.0, s0 + 0.5)),
+        method="bounded",
+        options={"xatol": 1e-12},
+    )
     sv = float(res.x) if -res.fun >= best(s0) else s0
     lam_s = growth_factor(mu, n, sv)
     a = (1.0 - n) * (1.0 - sv * sv) / (1.0 - beta * sv)
     q = lam_s / (2.0 * a)
     return 2.0 * math.asin(math.sqrt(min(q, 1.0))), sv, lam_s * lam_s / a
-
 
 
 def bounds_table(e_n: float, mu_p_values: Sequence[float]) -> list[dict[str, float]]:
@@ -605,9 +612,17 @@ def bounds_table(e_n: float, mu_p_values: Sequence[float]) -> list[dict[str, flo
         reg = regularisation(m)
         rows.append(
             {
-                "mu_p": float(mp), "nu_s": m.nu_s, "mu_s": m.mu_s, "I_neutral": reg.I_neutral,
-                "I_freeze": m.I_freeze, "I_join": reg.I_join, "mu_join": reg.mu_join, "alpha": reg.alpha,
-                "A": reg.A, "I_below_mu_s": reg.I_below_mu_s, "mu_reg_1e-6": float(reg.mu(1e-6)),
+                "mu_p": float(mp),
+                "nu_s": m.nu_s,
+                "mu_s": m.mu_s,
+                "I_neutral": reg.I_neutral,
+                "I_freeze": m.I_freeze,
+                "I_join": reg.I_join,
+                "mu_join": reg.mu_join,
+                "alpha": reg.alpha,
+                "A": reg.A,
+                "I_below_mu_s": reg.I_below_mu_s,
+                "mu_reg_1e-6": float(reg.mu(1e-6)),
             }
         )
     return rows

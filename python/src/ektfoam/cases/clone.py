@@ -1,4 +1,5 @@
 """Clone a case and edit its files (foamlib), never touching the source case."""
+
 from __future__ import annotations
 
 import contextlib

@@ -5,6 +5,7 @@ centres from the ``C`` field that ``writeCellCentres`` writes, so they are OpenF
 centroids; fluidfoam averages vertices without it and, in 0.3.1, reads single-line lists of 10
 or fewer vectors as empty), patch face centres from fluidfoam, solver logs from PyFoam.
 """
+
 from __future__ import annotations
 
 import os
@@ -170,7 +171,8 @@ def read_log(path: str | os.PathLike[str]) -> LogSummary:
         analyzer.analyze(fh)
     data: Mapping[str, Any] = analyzer.collectData()
     linear = {
-        k: float(v) for k, v in data.get("Linear", {}).items()
+        k: float(v)
+        for k, v in data.get("Linear", {}).items()
         if not (k.endswith("_final") or k.endswith("_iterations"))
     }
     lines = analyzer.getAnalyzer("Linear").lines

@@ -2,6 +2,7 @@
 
 The OpenFOAM environment (``. bin/ektfoam-env``) must be active in the calling process.
 """
+
 from __future__ import annotations
 
 import os

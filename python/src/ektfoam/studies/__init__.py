@@ -13,6 +13,7 @@ imports a study (an import-linter ``layers`` contract in ``python/pyproject.toml
 ``ektfoam wellposedness-experiment``  :mod:`~ektfoam.studies.wellposedness`: growth vs mesh
 ==================================  =========================================================
 """
+
 from __future__ import annotations
 
 from pathlib import Path

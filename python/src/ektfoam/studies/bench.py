@@ -18,6 +18,7 @@ plane. Output: a Markdown table and a Pareto plot (error against wall time).
 Timings are of one machine at one moment: variants run one at a time, ``--repeats`` gives the
 median of several runs. Reproduce with ``ektfoam bench --output docs``.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -44,12 +45,12 @@ JOP_RANGE = (1e-3, 1.0)
 
 @dataclass(frozen=True)
 class Variant:
-    case: str                     #: tutorial kind: planeShear | inclinedPlane
-    group: str                    #: law | regularisation | mesh | parallel
-    name: str                     #: what differs from the tutorial
-    coeffs: dict[str, Any] = dataclasses.field(default_factory=dict)   #: granularMuICoeffs edits
+    case: str  #: tutorial kind: planeShear | inclinedPlane
+    group: str  #: law | regularisation | mesh | parallel
+    name: str  #: what differs from the tutorial
+    coeffs: dict[str, Any] = dataclasses.field(default_factory=dict)  #: granularMuICoeffs edits
     remove: tuple[str, ...] = ()  #: granularMuICoeffs keys to drop
-    cells: int | None = None      #: cells across the layer (None: the tutorial's)
+    cells: int | None = None  #: cells across the layer (None: the tutorial's)
     nprocs: int = 1
 
 
@@ -57,8 +58,8 @@ class Variant:
 class Result:
     variant: Variant
     cells: int
-    solver_s: float               #: the solver's ExecutionTime (master process) [s]
-    wall_s: float                 #: wall time of the whole Allrun (mesh, run, validation) [s]
+    solver_s: float  #: the solver's ExecutionTime (master process) [s]
+    wall_s: float  #: wall time of the whole Allrun (mesh, run, validation) [s]
     error: float
     ok: bool
     note: str = ""
@@ -84,8 +85,13 @@ def _jop_coeffs() -> dict[str, Any]:
 
     fit = fit_jop(EKT(0.7, 0.5), *JOP_RANGE)
     # the closed form has no volume fraction: it cannot write one
-    return {"law": "JopForterrePouliquen", "mu_s": float(fit.mu_s), "mu_2": float(fit.mu_2),
-            "I_0": float(fit.I_0), "writeFields": ["I", "mu"]}
+    return {
+        "law": "JopForterrePouliquen",
+        "mu_s": float(fit.mu_s),
+        "mu_2": float(fit.mu_2),
+        "I_0": float(fit.I_0),
+        "writeFields": ["I", "mu"],
+    }
 
 
 def variants(quick: bool = False) -> list[Variant]:
@@ -94,18 +100,36 @@ def variants(quick: bool = False) -> list[Variant]:
     no_reg = ("nuMax", "nuMin")
     ps = [
         Variant("planeShear", "law", "EKTdirect", {"law": "EKTdirect"}, ("tolerance",)),
-        *[Variant("planeShear", "law", f"EKTtable {t:.0e}", {"law": "EKTtable", "tolerance": t})
-          for t in (1e-4, 1e-6, 1e-8, 1e-10)],
+        *[
+            Variant("planeShear", "law", f"EKTtable {t:.0e}", {"law": "EKTtable", "tolerance": t})
+            for t in (1e-4, 1e-6, 1e-8, 1e-10)
+        ],
         Variant("planeShear", "law", "JFP fit [1e-3, 1]", jop, ("e_n", "mu_p", "tolerance")),
         Variant("planeShear", "regularisation", "cap nuMax 0.02", {"nuMax": 0.02}),
-        Variant("planeShear", "regularisation", "additive delta 1 /s",
-                {"regularisation": "additive", "delta": 1.0}, no_reg),
-        Variant("planeShear", "regularisation", "additive delta 10 /s",
-                {"regularisation": "additive", "delta": 10.0}, no_reg),
-        Variant("planeShear", "regularisation", "Papanastasiou m 0.1 s",
-                {"regularisation": "Papanastasiou", "m": 0.1}, no_reg),
-        Variant("planeShear", "regularisation", "Papanastasiou m 0.03 s",
-                {"regularisation": "Papanastasiou", "m": 0.03}, no_reg),
+        Variant(
+            "planeShear", "regularisation", "additive delta 1 /s", {"regularisation": "additive", "delta": 1.0}, no_reg
+        ),
+        Variant(
+            "planeShear",
+            "regularisation",
+            "additive delta 10 /s",
+            {"regularisation": "additive", "delta": 10.0},
+            no_reg,
+        ),
+        Variant(
+            "planeShear",
+            "regularisation",
+            "Papanastasiou m 0.1 s",
+            {"regularisation": "Papanastasiou", "m": 0.1},
+            no_reg,
+        ),
+        Variant(
+            "planeShear",
+            "regularisation",
+            "Papanastasiou m 0.03 s",
+            {"regularisation": "Papanastasiou", "m": 0.03},
+            no_reg,
+        ),
         *[Variant("planeShear", "mesh", f"{n} cells", cells=n) for n in (10, 20, 40, 80)],
         # from rest with the tutorial's nuMax 1e2 and deltaT 0.01 s, 80 cells diverge (the
         # explicit part of the viscous term: nuMax dt/dx^2 = 4e6); a lower cap runs
@@ -114,18 +138,40 @@ def variants(quick: bool = False) -> list[Variant]:
     ]
     ip = [
         Variant("inclinedPlane", "law", "EKTdirect", {"law": "EKTdirect"}, ("tolerance",)),
-        *[Variant("inclinedPlane", "law", f"EKTtable {t:.0e}", {"law": "EKTtable", "tolerance": t})
-          for t in (1e-4, 1e-8)],
+        *[
+            Variant("inclinedPlane", "law", f"EKTtable {t:.0e}", {"law": "EKTtable", "tolerance": t})
+            for t in (1e-4, 1e-8)
+        ],
         Variant("inclinedPlane", "law", "JFP fit [1e-3, 1]", jop, ("e_n", "mu_p", "tolerance")),
         Variant("inclinedPlane", "regularisation", "cap nuMax 0.1", {"nuMax": 0.1}),
-        Variant("inclinedPlane", "regularisation", "additive delta 0.1 /s",
-                {"regularisation": "additive", "delta": 0.1}, no_reg),
-        Variant("inclinedPlane", "regularisation", "additive delta 1 /s",
-                {"regularisation": "additive", "delta": 1.0}, no_reg),
-        Variant("inclinedPlane", "regularisation", "Papanastasiou m 10 s",
-                {"regularisation": "Papanastasiou", "m": 10.0}, no_reg),
-        Variant("inclinedPlane", "regularisation", "Papanastasiou m 1 s",
-                {"regularisation": "Papanastasiou", "m": 1.0}, no_reg),
+        Variant(
+            "inclinedPlane",
+            "regularisation",
+            "additive delta 0.1 /s",
+            {"regularisation": "additive", "delta": 0.1},
+            no_reg,
+        ),
+        Variant(
+            "inclinedPlane",
+            "regularisation",
+            "additive delta 1 /s",
+            {"regularisation": "additive", "delta": 1.0},
+            no_reg,
+        ),
+        Variant(
+            "inclinedPlane",
+            "regularisation",
+            "Papanastasiou m 10 s",
+            {"regularisation": "Papanastasiou", "m": 10.0},
+            no_reg,
+        ),
+        Variant(
+            "inclinedPlane",
+            "regularisation",
+            "Papanastasiou m 1 s",
+            {"regularisation": "Papanastasiou", "m": 1.0},
+            no_reg,
+        ),
         *[Variant("inclinedPlane", "mesh", f"{n} cells", cells=n) for n in (16, 32, 64, 128)],
         Variant("inclinedPlane", "parallel", "128 cells, 2 processes", cells=128, nprocs=2),
     ]
@@ -194,12 +240,10 @@ def _error_inclined_plane(case: Path) -> float:
     return float(np.sqrt(np.mean((c.u - ref.u(c.z)) ** 2)) / ref.u_surface)
 
 
-ERRORS: dict[str, Callable[[Path], float]] = {
-    "planeShear": _error_plane_shear, "inclinedPlane": _error_inclined_plane}
+ERRORS: dict[str, Callable[[Path], float]] = {"planeShear": _error_plane_shear, "inclinedPlane": _error_inclined_plane}
 
 
-def run_variant(variant: Variant, root: Path, work: Path, repeats: int = 1,
-                timeout: float = 1800) -> Result:
+def run_variant(variant: Variant, root: Path, work: Path, repeats: int = 1, timeout: float = 1800) -> Result:
     from ektfoam.cases.read import read_log
 
     dst = work / f"{variant.case}-{variant.group}-{variant.name}".replace(" ", "_").replace("/", "")
@@ -217,8 +261,15 @@ def run_variant(variant: Variant, root: Path, work: Path, repeats: int = 1,
         except (FileNotFoundError, ValueError):
             log = None
         if log is None or not log.ended:
-            return Result(variant, variant.cells or 0, math.nan, math.nan, math.nan, False,
-                          "solver failed: see " + str(case / "log.pimpleFoam"))
+            return Result(
+                variant,
+                variant.cells or 0,
+                math.nan,
+                math.nan,
+                math.nan,
+                False,
+                "solver failed: see " + str(case / "log.pimpleFoam"),
+            )
         solver.append(solver_seconds(case / "log.pimpleFoam"))
         if proc.returncode != 0:
             note = "tutorial validation failed (error still measured against EKT)"
@@ -226,15 +277,21 @@ def run_variant(variant: Variant, root: Path, work: Path, repeats: int = 1,
 
     n = vector_field(case, latest_time(case), "U").shape[1]  # reconstructed when parallel
     err = ERRORS[variant.case](case)
-    return Result(variant, n, float(np.median(solver)), float(np.median(walls)), err,
-                  math.isfinite(err), note)
+    return Result(variant, n, float(np.median(solver)), float(np.median(walls)), err, math.isfinite(err), note)
 
 
 def _result_from_row(r: dict[str, Any]) -> Result:
     fields = {f.name for f in dataclasses.fields(Variant)}
     v = Variant(**{k: (tuple(val) if k == "remove" else val) for k, val in r.items() if k in fields})
-    return Result(v, int(r["cells_run"]), float(r["solver_s"]), float(r["wall_s"]),
-                  float(r["error"]), bool(r["ok"]), r.get("note", ""))
+    return Result(
+        v,
+        int(r["cells_run"]),
+        float(r["solver_s"]),
+        float(r["wall_s"]),
+        float(r["error"]),
+        bool(r["ok"]),
+        r.get("note", ""),
+    )
 
 
 def machine() -> str:
@@ -250,19 +307,25 @@ def machine() -> str:
 
 
 def format_markdown(results: list[Result], command: str) -> str:
-    lines = ["# Whole-case speed/accuracy trade study", "",
-             f"Machine: {machine()}; {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}.",
-             f"Command: `{command}`. Solver: its ExecutionTime (CPU s of the master process, = wall",
-             "time with a core to itself); Allrun: wall time of the whole tutorial run; medians of the repeats;",
-             "error: against the EKT reference whatever the variant's law (plane shear: |tau_w/P /",
-             "mu_EKT(I) - 1| at the top wall; inclined plane: RMS(u - u_Bagnold,EKT)/u_Bagnold(h)).",
-             "Each variant changes one setting of the tutorial.", "",
-             "| case | group | variant | cells | procs | solver [s] | Allrun [s] | error | note |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = [
+        "# Whole-case speed/accuracy trade study",
+        "",
+        f"Machine: {machine()}; {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}.",
+        f"Command: `{command}`. Solver: its ExecutionTime (CPU s of the master process, = wall",
+        "time with a core to itself); Allrun: wall time of the whole tutorial run; medians of the repeats;",
+        "error: against the EKT reference whatever the variant's law (plane shear: |tau_w/P /",
+        "mu_EKT(I) - 1| at the top wall; inclined plane: RMS(u - u_Bagnold,EKT)/u_Bagnold(h)).",
+        "Each variant changes one setting of the tutorial.",
+        "",
+        "| case | group | variant | cells | procs | solver [s] | Allrun [s] | error | note |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for r in results:
         v = r.variant
-        lines.append(f"| {v.case} | {v.group} | {v.name} | {r.cells} | {v.nprocs} | "
-                     f"{r.solver_s:.2f} | {r.wall_s:.2f} | {r.error:.2e} | {r.note} |")
+        lines.append(
+            f"| {v.case} | {v.group} | {v.name} | {r.cells} | {v.nprocs} | "
+            f"{r.solver_s:.2f} | {r.wall_s:.2f} | {r.error:.2e} | {r.note} |"
+        )
     lines += ["", "![Pareto plot](figures/bench-pareto.png)", ""]
     return "\n".join(lines)
 
@@ -284,8 +347,13 @@ def plot(results: list[Result], path: Path) -> None:
                 continue
             ax.scatter([r.solver_s for r in g], [max(r.error, 1e-16) for r in g], marker=mk, s=40, label=group)
             for r in g:
-                ax.annotate(r.variant.name, (r.solver_s, max(r.error, 1e-16)), fontsize=6,
-                            xytext=(3, 2), textcoords="offset points")
+                ax.annotate(
+                    r.variant.name,
+                    (r.solver_s, max(r.error, 1e-16)),
+                    fontsize=6,
+                    xytext=(3, 2),
+                    textcoords="offset points",
+                )
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("solver time [s]")
@@ -300,10 +368,15 @@ def plot(results: list[Result], path: Path) -> None:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--output", type=Path, default=Path("docs"),
-                        help="folder for bench.md and figures/bench-pareto.png (default docs)")
-    parser.add_argument("--work", type=Path, default=None,
-                        help="scratch folder for the case copies (default: a temporary folder)")
+    parser.add_argument(
+        "--output",
+        type=Path,
+        default=Path("docs"),
+        help="folder for bench.md and figures/bench-pareto.png (default docs)",
+    )
+    parser.add_argument(
+        "--work", type=Path, default=None, help="scratch folder for the case copies (default: a temporary folder)"
+    )
     parser.add_argument("--repeats", type=int, default=1, help="runs per variant, median wall time")
     parser.add_argument("--quick", action="store_true", help="five variants only (a smoke test)")
     parser.add_argument("--only", choices=sorted(TUTORIALS), default=None, help="one tutorial only")
@@ -327,14 +400,30 @@ def run(args: argparse.Namespace) -> int:
     for v in tqdm(vs, desc="bench", unit="run"):
         results.append(run_variant(v, root, work, args.repeats))
     cmd = "ektfoam bench " + " ".join(
-        a for a in (f"--output {args.output}", "--quick" if args.quick else "",
-                    f"--repeats {args.repeats}" if args.repeats > 1 else "",
-                    f"--only {args.only}" if args.only else "") if a)
+        a
+        for a in (
+            f"--output {args.output}",
+            "--quick" if args.quick else "",
+            f"--repeats {args.repeats}" if args.repeats > 1 else "",
+            f"--only {args.only}" if args.only else "",
+        )
+        if a
+    )
     import json
 
     store = args.output / "bench.json"
-    rows = [dict(dataclasses.asdict(r.variant), cells_run=r.cells, solver_s=r.solver_s,
-                 wall_s=r.wall_s, error=r.error, ok=r.ok, note=r.note) for r in results]
+    rows = [
+        dict(
+            dataclasses.asdict(r.variant),
+            cells_run=r.cells,
+            solver_s=r.solver_s,
+            wall_s=r.wall_s,
+            error=r.error,
+            ok=r.ok,
+            note=r.note,
+        )
+        for r in results
+    ]
     if args.only and store.is_file():  # keep the other tutorial's rows of an earlier full run
         rows = [r for r in json.loads(store.read_text()) if r["case"] != args.only] + rows
         cmd += " (merged with the earlier rows of the other tutorial)"

@@ -11,6 +11,7 @@ Writes into the output folder: ``columnCollapse_sweep.png`` (deposit profiles, f
 histories, runout and height against ``a`` with the fits), ``columnCollapse_sweep.md`` (the
 comparison table), ``sweep.json`` and one ``a<A>.log`` per Allrun. Exit code 1 when a run or its validation failed.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -42,9 +43,9 @@ class SweepRun:
     a: float
     case: str
     returncode: int
-    wall_time: float            #: [s] of the Allrun
-    runout: float = math.nan    #: final (L - L0)/L0
-    height: float = math.nan    #: final H/L0
+    wall_time: float  #: [s] of the Allrun
+    runout: float = math.nan  #: final (L - L0)/L0
+    height: float = math.nan  #: final H/L0
     cells: int = 0
     message: str = ""
 
@@ -81,8 +82,9 @@ def _ncells(case: Path) -> int:
     return int(cell_centres(case, "0").shape[1])
 
 
-def sweep(src: Path, outdir: Path, aspects: list[float], cells: int | None = None, jobs: int = 2,
-          progress: bool = True) -> list[SweepRun]:
+def sweep(
+    src: Path, outdir: Path, aspects: list[float], cells: int | None = None, jobs: int = 2, progress: bool = True
+) -> list[SweepRun]:
     """Run all aspect ratios (``jobs`` Allruns at a time); results in the order of ``aspects``."""
     src = Path(src).resolve()
     outdir = Path(outdir).resolve()
@@ -107,13 +109,34 @@ def sweep(src: Path, outdir: Path, aspects: list[float], cells: int | None = Non
 
 def table(runs: list[SweepRun]) -> str:
     """The comparison table (markdown)."""
-    head = ("a", "(L-L0)/L0 sim", "Lube 2005", "Lajeunesse 2005", "LSP 2011 mu(I)", "H/L0 sim",
-            "H/L0 Lube", "cells", "wall time [s]", "Allrun")
+    head = (
+        "a",
+        "(L-L0)/L0 sim",
+        "Lube 2005",
+        "Lajeunesse 2005",
+        "LSP 2011 mu(I)",
+        "H/L0 sim",
+        "H/L0 Lube",
+        "cells",
+        "wall time [s]",
+        "Allrun",
+    )
     rows = []
     for r in runs:
-        rows.append((f"{r.a:g}", f"{r.runout:.3g}", f"{cc.runout_lube(r.a):.3g}", f"{cc.runout_lajeunesse(r.a):.3g}",
-                     f"{cc.runout_lagree(r.a):.3g}", f"{r.height:.3g}", f"{cc.height_lube(r.a):.3g}",
-                     str(r.cells), f"{r.wall_time:.0f}", "pass" if r.returncode == 0 else f"FAIL ({r.message})"))
+        rows.append(
+            (
+                f"{r.a:g}",
+                f"{r.runout:.3g}",
+                f"{cc.runout_lube(r.a):.3g}",
+                f"{cc.runout_lajeunesse(r.a):.3g}",
+                f"{cc.runout_lagree(r.a):.3g}",
+                f"{r.height:.3g}",
+                f"{cc.height_lube(r.a):.3g}",
+                str(r.cells),
+                f"{r.wall_time:.0f}",
+                "pass" if r.returncode == 0 else f"FAIL ({r.message})",
+            )
+        )
     lines = ["| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
     lines += ["| " + " | ".join(row) + " |" for row in rows]
     return "\n".join(lines)
@@ -133,10 +156,11 @@ def plot(runs: list[SweepRun], path: Path) -> Path:
         except (FileNotFoundError, ValueError):
             continue
         c = dep.column
-        line, = ax[0].plot(dep.x / c.L0, dep.profiles[-1] / c.L0, "-", label=f"a = {c.a:g}")
+        (line,) = ax[0].plot(dep.x / c.L0, dep.profiles[-1] / c.L0, "-", label=f"a = {c.a:g}")
         ax[0].plot([0, 1, 1], [c.a, c.a, 0], ":", color=line.get_color(), lw=0.8)
-        ax[1].plot(dep.times / c.time_scale, (dep.front - c.L0) / c.L0, "-", color=line.get_color(),
-                   label=f"a = {c.a:g}")
+        ax[1].plot(
+            dep.times / c.time_scale, (dep.front - c.L0) / c.L0, "-", color=line.get_color(), label=f"a = {c.a:g}"
+        )
     ax[0].set_xlabel(r"$x / L_0$")
     ax[0].set_ylabel(r"$h / L_0$")
     ax[0].set_title("final deposits (dotted: initial columns)")
@@ -166,16 +190,29 @@ def plot(runs: list[SweepRun], path: Path) -> Path:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("case", type=Path, nargs="?", default=TUTORIAL,
-                        help="columnCollapse case to clone (default: the tutorial)")
-    parser.add_argument("--aspect", type=float, nargs="+", default=[0.5, 1.0, 2.0], metavar="A",
-                        help="aspect ratios H0/L0 (default: 0.5 1 2)")
-    parser.add_argument("--cells", type=int, default=None,
-                        help="cells across min(L0, H0) (default: the case's columnParameters, 16)")
-    parser.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
-                        help="Allruns at a time (default: 2; each is serial)")
-    parser.add_argument("--output", type=Path, default=Path("collapse-sweep"),
-                        help="folder for the clones and the results (default ./collapse-sweep)")
+    parser.add_argument(
+        "case", type=Path, nargs="?", default=TUTORIAL, help="columnCollapse case to clone (default: the tutorial)"
+    )
+    parser.add_argument(
+        "--aspect",
+        type=float,
+        nargs="+",
+        default=[0.5, 1.0, 2.0],
+        metavar="A",
+        help="aspect ratios H0/L0 (default: 0.5 1 2)",
+    )
+    parser.add_argument(
+        "--cells", type=int, default=None, help="cells across min(L0, H0) (default: the case's columnParameters, 16)"
+    )
+    parser.add_argument(
+        "--jobs", type=int, default=min(2, os.cpu_count() or 1), help="Allruns at a time (default: 2; each is serial)"
+    )
+    parser.add_argument(
+        "--output",
+        type=Path,
+        default=Path("collapse-sweep"),
+        help="folder for the clones and the results (default ./collapse-sweep)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -192,4 +229,3 @@ def run(args: argparse.Namespace) -> int:
     (Path(args.output) / "sweep.json").write_text(json.dumps([asdict(r) for r in runs], indent=1))
     plot(runs, Path(args.output) / "columnCollapse_sweep.png")
     return 0 if all(r.returncode == 0 for r in runs) else 1
-

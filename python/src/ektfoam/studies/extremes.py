@@ -19,6 +19,7 @@ Courant numbers and the linear-solver and PIMPLE iterations per step.
 docs/extremes.md and rewrites its table (between the ``extremes-table`` markers) and the
 figure ``docs/figures/extremes_runs.png``; ``--reuse`` re-summarises finished clones.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -71,8 +72,8 @@ __all__ = [
 ]
 
 
-
 # --- the log ---------------------------------------------------------------------------------
+
 
 @dataclass
 class StepStatistics:
@@ -126,8 +127,14 @@ def step_statistics(log: str | os.PathLike[str]) -> StepStatistics:
     analyzer = BoundingLogAnalyzer(doTimelines=True, doFiles=False)
     analyzer.addAnalyzer(
         "PIMPLE",
-        RegExpLineAnalyzer("pimple", r"^PIMPLE: [Ii]teration ([0-9]+)", titles=["iteration"],
-                           doTimelines=True, doFiles=False, accumulation="max"),
+        RegExpLineAnalyzer(
+            "pimple",
+            r"^PIMPLE: [Ii]teration ([0-9]+)",
+            titles=["iteration"],
+            doTimelines=True,
+            doFiles=False,
+            accumulation="max",
+        ),
     )
     with open(path, errors="replace") as fh:
         analyzer.analyze(fh)
@@ -158,33 +165,34 @@ def step_statistics(log: str | os.PathLike[str]) -> StepStatistics:
 
     dt = on_steps(*timeline("DeltaT", "deltaT"), shift=True)
     # a fixed step (adjustTimeStep no) prints no deltaT lines: the differences of the times
-    steps = np.diff(times, prepend=0.0)     # runs start at time 0 here
+    steps = np.diff(times, prepend=0.0)  # runs start at time 0 here
     dt = np.where(np.isfinite(dt), dt, steps)
     co_mean = on_steps(*timeline("Courant", "mean"), shift=True)
     co_max = on_steps(*timeline("Courant", "max"), shift=True)
     pimple = on_steps(*timeline("PIMPLE", "iteration"), shift=False)
     iterations = {
-        name: on_steps(np.asarray(it_lines.getTimes(), float), np.asarray(it_lines.getValues(name), float),
-                       shift=False)
+        name: on_steps(np.asarray(it_lines.getTimes(), float), np.asarray(it_lines.getValues(name), float), shift=False)
         for name in it_lines.getValueNames()
     }
-    return StepStatistics(times=times, deltaT=dt, courant_mean=co_mean, courant_max=co_max,
-                          iterations=iterations, pimple=pimple)
+    return StepStatistics(
+        times=times, deltaT=dt, courant_mean=co_mean, courant_max=co_max, iterations=iterations, pimple=pimple
+    )
 
 
 # --- the written fields ----------------------------------------------------------------------
+
 
 @dataclass
 class FieldScan:
     """Every value of every field file of every written time of a case."""
 
     times: list[str]
-    files: int                          #: field files read
-    values: int                         #: numbers checked (internal and patch ``value`` entries)
-    nonfinite: list[str]                #: ``time/field`` files holding a NaN or Inf
-    max_U: float                        #: [m/s] largest |U| of a cell, all written times
-    max_U_history: list[float]          #: per written time
-    nu_field: str                       #: the model's viscosity field (``nu`` or ``nu1``)
+    files: int  #: field files read
+    values: int  #: numbers checked (internal and patch ``value`` entries)
+    nonfinite: list[str]  #: ``time/field`` files holding a NaN or Inf
+    max_U: float  #: [m/s] largest |U| of a cell, all written times
+    max_U_history: list[float]  #: per written time
+    nu_field: str  #: the model's viscosity field (``nu`` or ``nu1``)
     nu_min: float
     nu_max: float
     fields: dict[str, dict[str, np.ndarray]] = field(default_factory=dict, repr=False)
@@ -202,8 +210,7 @@ def _time_dirs(case: Path) -> list[str]:
     return sorted(out, key=float)
 
 
-def scan_fields(case: str | os.PathLike[str], *, nu_field: str | None = None,
-                keep: Sequence[str] = ()) -> FieldScan:
+def scan_fields(case: str | os.PathLike[str], *, nu_field: str | None = None, keep: Sequence[str] = ()) -> FieldScan:
     """Read every field of every time directory (foamlib) and check it is finite.
 
     ``|U|`` and the viscosity range are taken over the cells of every written time after
@@ -253,8 +260,18 @@ def scan_fields(case: str | os.PathLike[str], *, nu_field: str | None = None,
         if float(t) > 0:
             history.append(u_here)
             max_u = max(max_u, u_here)
-    return FieldScan(times=times, files=files, values=values, nonfinite=nonfinite, max_U=max_u,
-                     max_U_history=history, nu_field=nu_field, nu_min=nu_lo, nu_max=nu_hi, fields=kept)
+    return FieldScan(
+        times=times,
+        files=files,
+        values=values,
+        nonfinite=nonfinite,
+        max_U=max_u,
+        max_U_history=history,
+        nu_field=nu_field,
+        nu_min=nu_lo,
+        nu_max=nu_hi,
+        fields=kept,
+    )
 
 
 def log_ended(log: str | os.PathLike[str]) -> bool:
@@ -265,17 +282,18 @@ def log_ended(log: str | os.PathLike[str]) -> bool:
 
 # --- one run ---------------------------------------------------------------------------------
 
+
 @dataclass
 class ExtremeRun:
     """What a run at an extreme did."""
 
-    name: str                           #: short label (the table's case column)
+    name: str  #: short label (the table's case column)
     case: Path
-    setting: str                        #: what is extreme about it
+    setting: str  #: what is extreme about it
     application: str
-    ended: bool                         #: ``End`` printed, no ``FOAM FATAL``
+    ended: bool  #: ``End`` printed, no ``FOAM FATAL``
     returncode: int
-    wall_time: float                    #: [s] of the solver alone
+    wall_time: float  #: [s] of the solver alone
     steps: StepStatistics
     scan: FieldScan
     #: measured quantities with their references (name -> (measured, reference or nan, note))
@@ -316,13 +334,22 @@ class ExtremeRun:
         }
 
 
-def summarise(name: str, case: Path, setting: str, application: str, returncode: int,
-              wall_time: float, keep: Sequence[str] = ()) -> ExtremeRun:
+def summarise(
+    name: str, case: Path, setting: str, application: str, returncode: int, wall_time: float, keep: Sequence[str] = ()
+) -> ExtremeRun:
     """Read the log (PyFoam) and every written field (foamlib) of a finished run."""
     log = case / f"log.{application}"
-    return ExtremeRun(name=name, case=case, setting=setting, application=application,
-                      ended=log_ended(log), returncode=returncode, wall_time=wall_time,
-                      steps=step_statistics(log), scan=scan_fields(case, keep=keep))
+    return ExtremeRun(
+        name=name,
+        case=case,
+        setting=setting,
+        application=application,
+        ended=log_ended(log),
+        returncode=returncode,
+        wall_time=wall_time,
+        steps=step_statistics(log),
+        scan=scan_fields(case, keep=keep),
+    )
 
 
 #: exit code reported for a run killed at its timeout
@@ -345,8 +372,8 @@ def run_solver(case: Path, application: str, timeout: float | None = None) -> tu
 
 # --- case set-up (clones of the tutorials) ----------------------------------------------------
 
-def edit_coeffs(path: Path, prefix: Sequence[str], entries: Mapping[str, Any] = {},
-                remove: Sequence[str] = ()) -> None:
+
+def edit_coeffs(path: Path, prefix: Sequence[str], entries: Mapping[str, Any] = {}, remove: Sequence[str] = ()) -> None:
     """Set and remove entries of the model's coefficient dictionary (foamlib).
 
     ``prefix`` is the path of ``granularMuICoeffs`` in the file (``("granularMuICoeffs",)``
@@ -391,19 +418,32 @@ def prepare_with_allrun(case: Path, args: Sequence[str], application: str, timeo
     """
     proc = subprocess.run(["./Allrun", *args], cwd=case, capture_output=True, text=True, timeout=timeout)
     log = case / f"log.{application}"
-    ok = (log.is_file() and log_ended(log) and "\nTime = " not in log.read_text(errors="replace")
-          and "ektfoam validate: error" in proc.stderr)
+    ok = (
+        log.is_file()
+        and log_ended(log)
+        and "\nTime = " not in log.read_text(errors="replace")
+        and "ektfoam validate: error" in proc.stderr
+    )
     if not ok:
-        raise CaseError(f"{case}: Allrun {' '.join(args)} did not prepare the case:\n"
-                        f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}")
+        raise CaseError(
+            f"{case}: Allrun {' '.join(args)} did not prepare the case:\n{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}"
+        )
     log.unlink()
     shutil.rmtree(case / "validation", ignore_errors=True)
 
 
-def inclined_plane_case(dst: Path, theta: float, *, ny: int = 32, end_time: float | None = None,
-                        coeffs: Mapping[str, Any] = {}, remove: Sequence[str] = (),
-                        controls: Mapping[str, Any] = {}, fv_solution: Mapping[str, Any] = {},
-                        steady_stop: bool = True) -> Path:
+def inclined_plane_case(
+    dst: Path,
+    theta: float,
+    *,
+    ny: int = 32,
+    end_time: float | None = None,
+    coeffs: Mapping[str, Any] = {},
+    remove: Sequence[str] = (),
+    controls: Mapping[str, Any] = {},
+    fv_solution: Mapping[str, Any] = {},
+    steady_stop: bool = True,
+) -> Path:
     """A prepared clone of tutorials/inclinedPlane/pimpleFoam at ``theta`` degrees.
 
     ``ny`` cells across the layer, ``maxDeltaT`` 2e-3 s (stable on 32 cells, as the
@@ -431,8 +471,9 @@ def inclined_plane_case(dst: Path, theta: float, *, ny: int = 32, end_time: floa
     return case
 
 
-def plane_shear_case(dst: Path, *, coeffs: Mapping[str, Any] = {}, remove: Sequence[str] = (),
-                     controls: Mapping[str, Any] = {}) -> Path:
+def plane_shear_case(
+    dst: Path, *, coeffs: Mapping[str, Any] = {}, remove: Sequence[str] = (), controls: Mapping[str, Any] = {}
+) -> Path:
     """A prepared clone of tutorials/planeShear (restore 0, blockMesh): the layer at rest."""
     from ektfoam.cases.clone import restore_0
 
@@ -446,9 +487,16 @@ def plane_shear_case(dst: Path, *, coeffs: Mapping[str, Any] = {}, remove: Seque
     return case
 
 
-def column_case(dst: Path, *, cells: int = 8, end_time: float | None = None,
-                write_interval: float | None = None, coeffs: Mapping[str, Any] = {},
-                remove: Sequence[str] = (), controls: Mapping[str, Any] = {}) -> Path:
+def column_case(
+    dst: Path,
+    *,
+    cells: int = 8,
+    end_time: float | None = None,
+    write_interval: float | None = None,
+    coeffs: Mapping[str, Any] = {},
+    remove: Sequence[str] = (),
+    controls: Mapping[str, Any] = {},
+) -> Path:
     """A prepared clone of tutorials/columnCollapse (a = 1, ``cells`` across the column).
 
     ``end_time`` and ``write_interval`` [s] replace the tutorial's (8 and 0.25 sqrt(H0/g)).
@@ -462,11 +510,14 @@ def column_case(dst: Path, *, cells: int = 8, end_time: float | None = None,
     prepare_with_allrun(case, ["-cells", str(cells)], "interFoam")
     col = dictionary(case / "constant" / "column")
     t0 = float(col["timeScale"])
-    set_entries(case / "system" / "controlDict", {
-        "endTime": end_time if end_time is not None else float(p["endTime"]) * t0,
-        "writeInterval": write_interval if write_interval is not None else float(p["writeInterval"]) * t0,
-        **controls,
-    })
+    set_entries(
+        case / "system" / "controlDict",
+        {
+            "endTime": end_time if end_time is not None else float(p["endTime"]) * t0,
+            "writeInterval": write_interval if write_interval is not None else float(p["writeInterval"]) * t0,
+            **controls,
+        },
+    )
     if coeffs or remove:
         edit_coeffs(case / "constant" / "transportProperties", ("granular", "granularMuICoeffs"), coeffs, remove)
     return case
@@ -508,20 +559,20 @@ class Spec:
     """One run of the matrix: which tutorial, what is pushed to an extreme."""
 
     name: str
-    kind: str                                   #: ``inclined``, ``rest``, ``shear``, ``column``
-    setting: str                                #: for the table
+    kind: str  #: ``inclined``, ``rest``, ``shear``, ``column``
+    setting: str  #: for the table
     reg: str = "cap"
     reg_values: dict[str, float] = field(default_factory=dict)
     barker_gray: bool = False
-    theta: float = 25.0                         #: inclined/rest [deg]
-    end_time: float | None = None               #: [s]; None: the tutorial's
+    theta: float = 25.0  #: inclined/rest [deg]
+    end_time: float | None = None  #: [s]; None: the tutorial's
     steady_stop: bool = True
     controls: dict[str, Any] = field(default_factory=dict)
     fv_solution: dict[str, Any] = field(default_factory=dict)
-    cells: int = 8                              #: column: cells across the column
-    ny: int = 32                                #: inclined/rest: cells across the layer
-    write_interval: float | None = None         #: [s]
-    timeout: float = 900.0                      #: [s] of the solver
+    cells: int = 8  #: column: cells across the column
+    ny: int = 32  #: inclined/rest: cells across the layer
+    write_interval: float | None = None  #: [s]
+    timeout: float = 900.0  #: [s] of the solver
 
     @property
     def application(self) -> str:
@@ -532,7 +583,7 @@ def build_case(spec: Spec, dst: Path) -> Path:
     """Clone and prepare the tutorial of ``spec`` at ``dst`` with its settings."""
     coeffs: dict[str, Any] = {}
     remove: tuple[str, ...] = ()
-    if spec.reg_values or spec.reg != "cap":    # else: the tutorial's own cap
+    if spec.reg_values or spec.reg != "cap":  # else: the tutorial's own cap
         coeffs, remove = regularisation_entries(spec.reg, **spec.reg_values)
     if spec.barker_gray:
         coeffs = {**coeffs, "lowIRegularisation": "BarkerGray"}
@@ -540,17 +591,32 @@ def build_case(spec: Spec, dst: Path) -> Path:
         controls = dict(spec.controls)
         if spec.write_interval is not None:
             controls["writeInterval"] = spec.write_interval
-        return inclined_plane_case(dst, spec.theta, ny=spec.ny, end_time=spec.end_time, coeffs=coeffs,
-                                   remove=remove, controls=controls, fv_solution=spec.fv_solution,
-                                   steady_stop=spec.steady_stop)
+        return inclined_plane_case(
+            dst,
+            spec.theta,
+            ny=spec.ny,
+            end_time=spec.end_time,
+            coeffs=coeffs,
+            remove=remove,
+            controls=controls,
+            fv_solution=spec.fv_solution,
+            steady_stop=spec.steady_stop,
+        )
     if spec.kind == "shear":
         case = plane_shear_case(dst, coeffs=coeffs, remove=remove, controls=spec.controls)
         if spec.fv_solution:
             set_entries(case / "system" / "fvSolution", spec.fv_solution)
         return case
     if spec.kind == "column":
-        return column_case(dst, cells=spec.cells, end_time=spec.end_time, write_interval=spec.write_interval,
-                           coeffs=coeffs, remove=remove, controls=spec.controls)
+        return column_case(
+            dst,
+            cells=spec.cells,
+            end_time=spec.end_time,
+            write_interval=spec.write_interval,
+            coeffs=coeffs,
+            remove=remove,
+            controls=spec.controls,
+        )
     raise ValueError(f"spec {spec.name}: unknown kind {spec.kind!r} (inclined, rest, shear, column)")
 
 
@@ -567,6 +633,7 @@ def run_spec(spec: Spec, workdir: Path, keep: Sequence[str] = ()) -> ExtremeRun:
 
 
 # --- measurements (what the table's result column and the tests look at) -----------------------
+
 
 def last_fields(run: ExtremeRun, *names: str) -> dict[str, np.ndarray]:
     """Internal values of fields at the last written time (foamlib)."""
@@ -625,12 +692,14 @@ def bagnold_reference(spec: Spec, d: float = 1e-3, phi: float = 1400 / 2500, h: 
     m = EKT(0.7, 0.5)
     if spec.barker_gray:
         reg = regularisation(m)
-        I = bagnold.inertial_number(reg.mu, spec.theta, mu_s=float(reg.mu(1e-300)), mu_inf=m.mu_inf,
-                                    I_min=1e-300)
+        I = bagnold.inertial_number(reg.mu, spec.theta, mu_s=float(reg.mu(1e-300)), mu_inf=m.mu_inf, I_min=1e-300)
     else:
         I = bagnold.inertial_number(m, spec.theta)
-    return {"I": I, "mean": bagnold.bagnold_mean_velocity(h, spec.theta, I, d, phi),
-            "surface": bagnold.bagnold_surface_velocity(h, spec.theta, I, d, phi)}
+    return {
+        "I": I,
+        "mean": bagnold.bagnold_mean_velocity(h, spec.theta, I, d, phi),
+        "surface": bagnold.bagnold_surface_velocity(h, spec.theta, I, d, phi),
+    }
 
 
 def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
@@ -643,8 +712,13 @@ def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
     if not run.ended:
         last = run.steps.times[-1] if run.steps.steps else 0.0
         log = (run.case / f"log.{run.application}").read_text(errors="replace")
-        why = "timed out" if run.returncode == TIMED_OUT else \
-            "floating-point exception" if "sigFpe" in log else f"exit {run.returncode}"
+        why = (
+            "timed out"
+            if run.returncode == TIMED_OUT
+            else "floating-point exception"
+            if "sigFpe" in log
+            else f"exit {run.returncode}"
+        )
         return out, f"**crash** ({why}) after {run.steps.steps} steps, t = {last:.3g} s"
     if run.scan.nonfinite:
         return out, f"**NaN/Inf** in {', '.join(run.scan.nonfinite[:3])}"
@@ -665,18 +739,24 @@ def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
             if kind == "nusselt":
                 ref = G * math.sin(math.radians(spec.theta)) * y[b] * (2 * 0.02 - y[b]) / (2 * value)
                 out["bulk_dev"] = float(np.max(np.abs(ux[b] / ref - 1)))
-                out["creep_ref_mean"] = G * math.sin(math.radians(spec.theta)) * 0.02 ** 2 / (3 * value)
+                out["creep_ref_mean"] = G * math.sin(math.radians(spec.theta)) * 0.02**2 / (3 * value)
                 if out["bulk_dev"] > 0.05:
-                    return out, (f"**slides**: mean {out['mean_u']:.3g} m/s, {out['mean_u'] / out['creep_ref_mean']:.0f} "
-                                 f"x the Nusselt creep of nuMax ({out['creep_ref_mean']:.3g}); top cell "
-                                 f"{out['top_u']:.2g} m/s")
-                return out, (f"creeps as a Newtonian film of nuMax: bulk within {out['bulk_dev']:.1e} of Nusselt; "
-                             f"mean {out['mean_u']:.3g} m/s (Nusselt {out['creep_ref_mean']:.3g}); "
-                             f"top cell {out['top_u']:.2g} m/s")
+                    return out, (
+                        f"**slides**: mean {out['mean_u']:.3g} m/s, {out['mean_u'] / out['creep_ref_mean']:.0f} "
+                        f"x the Nusselt creep of nuMax ({out['creep_ref_mean']:.3g}); top cell "
+                        f"{out['top_u']:.2g} m/s"
+                    )
+                return out, (
+                    f"creeps as a Newtonian film of nuMax: bulk within {out['bulk_dev']:.1e} of Nusselt; "
+                    f"mean {out['mean_u']:.3g} m/s (Nusselt {out['creep_ref_mean']:.3g}); "
+                    f"top cell {out['top_u']:.2g} m/s"
+                )
             rate = float(np.polyfit(y[b], ux[b], 1)[0])
             out["bulk_rate"], out["rate_ref"] = rate, value
-            return out, (f"creeps in uniform shear {rate:.4g} 1/s (theory {value:.4g}, "
-                         f"{rate / value - 1:+.1e}); top cell {out['top_u']:.2g} m/s")
+            return out, (
+                f"creeps in uniform shear {rate:.4g} 1/s (theory {value:.4g}, "
+                f"{rate / value - 1:+.1e}); top cell {out['top_u']:.2g} m/s"
+            )
         if below and spec.kind == "rest":
             raise ValueError(f"{spec.name}: no reference below the curve's yield angle")
         if math.degrees(math.atan(m.mu_inf)) <= spec.theta:
@@ -684,8 +764,10 @@ def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
             acc = float(np.polyfit(t[sel], um[sel], 1)[0])
             ref = G * (math.sin(math.radians(spec.theta)) - m.mu_inf * math.cos(math.radians(spec.theta)))
             out["accel"], out["accel_min"] = acc, ref
-            return out, (f"accelerates (no steady state): d<u>/dt = {acc:.3g} m/s2 over the last 1 s, "
-                         f">= g(sin - mu_inf cos) = {ref:.3g}; I up to {out['I_max']:.2g}")
+            return out, (
+                f"accelerates (no steady state): d<u>/dt = {acc:.3g} m/s2 over the last 1 s, "
+                f">= g(sin - mu_inf cos) = {ref:.3g}; I up to {out['I_max']:.2g}"
+            )
         ref = bagnold_reference(spec)
         out.update(bagnold_mean=ref["mean"], I_theta=ref["I"])
         out["mu_bulk_dev"] = float(np.median(f["muI"][b]) / tan - 1)
@@ -695,9 +777,11 @@ def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
             late = t >= 0.8 * t[-1]
             change = float((um[-1] - um[late][0]) / um[-1])
             steady = f"mean u {change:+.1%} over the last 20 %"
-        return out, (f"{steady} at t = {run.steps.times[-1]:.3g} s; mean u {out['mean_u']:.3g} m/s vs Bagnold "
-                     f"{ref['mean']:.3g} ({out['mean_u'] / ref['mean'] - 1:+.1%}), I_theta {ref['I']:.3g}, "
-                     f"I max {out['I_max']:.2g}; bulk mu/tan - 1 = {out['mu_bulk_dev']:.1e}")
+        return out, (
+            f"{steady} at t = {run.steps.times[-1]:.3g} s; mean u {out['mean_u']:.3g} m/s vs Bagnold "
+            f"{ref['mean']:.3g} ({out['mean_u'] / ref['mean'] - 1:+.1%}), I_theta {ref['I']:.3g}, "
+            f"I max {out['I_max']:.2g}; bulk mu/tan - 1 = {out['mu_bulk_dev']:.1e}"
+        )
     if spec.kind == "shear":
         from ektfoam.cases.read import cell_centres
 
@@ -708,20 +792,28 @@ def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
         out["profile_dev"] = float(np.max(np.abs(ux - 4.0 * y / 0.04)) / 4.0)
         out["max_interior_u"] = float(np.max(np.abs(ux)))
         if out["profile_dev"] > 1e-3:
-            return out, (f"**wrong steady state** at t = {float(t):.3g} s: the layer is stuck (abs(U) <= "
-                         f"{out['max_interior_u']:.1e} m/s), the shear is all in the moving wall's face")
-        return out, (f"steady at t = {float(t):.3g} s; max deviation from the linear profile "
-                     f"{out['profile_dev']:.1e} U_w")
+            return out, (
+                f"**wrong steady state** at t = {float(t):.3g} s: the layer is stuck (abs(U) <= "
+                f"{out['max_interior_u']:.1e} m/s), the shear is all in the moving wall's face"
+            )
+        return out, (
+            f"steady at t = {float(t):.3g} s; max deviation from the linear profile {out['profile_dev']:.1e} U_w"
+        )
     if spec.kind == "column":
         from ektfoam.validation import column_collapse as cc
 
         dep = cc.analyse(run.case)
         out["runout"], out["height"] = dep.runout, dep.final_height
-        alpha = max(float(np.max(v["alpha.granular"])) for v in run.scan.fields.values() if "alpha.granular" in v) \
-            if run.scan.fields else float("nan")
+        alpha = (
+            max(float(np.max(v["alpha.granular"])) for v in run.scan.fields.values() if "alpha.granular" in v)
+            if run.scan.fields
+            else float("nan")
+        )
         out["alpha_max"] = alpha
-        return out, (f"runout (L - L0)/L0 = {dep.runout:.4f}, H/L0 = {dep.final_height:.4f}"
-                     + (f", alpha max {alpha:.6f}" if math.isfinite(alpha) else ""))
+        return out, (
+            f"runout (L - L0)/L0 = {dep.runout:.4f}, H/L0 = {dep.final_height:.4f}"
+            + (f", alpha max {alpha:.6f}" if math.isfinite(alpha) else "")
+        )
     raise ValueError(spec.kind)
 
 
@@ -743,8 +835,14 @@ def matrix(factor: float = 1e6) -> list[Spec]:
     viscosity at rest about ``factor`` times the typical one).
     """
     typ = typical_collapse_viscosity()
-    stiff_rest = dict(theta=20.0, end_time=0.1, steady_stop=False, fv_solution=STIFF,
-                      controls={"maxDeltaT": 1e-3}, write_interval=0.05)
+    stiff_rest = {
+        "theta": 20.0,
+        "end_time": 0.1,
+        "steady_stop": False,
+        "fv_solution": STIFF,
+        "controls": {"maxDeltaT": 1e-3},
+        "write_interval": 0.05,
+    }
     bg_rest = dict(stiff_rest, end_time=1.2, write_interval=0.4)
     out = [
         Spec("planeShear", "shear", "tutorial: from rest, I = 0.2, cap 1e2"),
@@ -752,62 +850,187 @@ def matrix(factor: float = 1e6) -> list[Spec]:
         Spec("column", "column", "tutorial a = 1, 8 cells, cap nuMax 10 (1.5e3 nu_c)", write_interval=0.0714),
         # inclined plane at both ends of the steady range
         Spec("inclined 21.5", "inclined", "atan(mu_s) + 0.3 deg (I_theta = 0.042), to steady state", theta=21.5),
-        Spec("inclined 21.5 step 4e-3", "inclined", "the same with maxDeltaT 4e-3", theta=21.5,
-             controls=COARSE_STEP),
-        Spec("inclined 21.5 BG", "inclined", "the same (2e-3), lowIRegularisation BarkerGray", theta=21.5,
-             barker_gray=True),
-        Spec("inclined 31", "inclined", "atan(mu_inf) - 0.2 deg (I_theta = 0.82), 5 s", theta=31.0,
-             end_time=5.0, steady_stop=False, write_interval=1.25, controls=COARSE_STEP),
-        Spec("inclined 33", "inclined", "above atan(mu_inf) = 31.2 deg: no steady state, 4 s", theta=33.0,
-             end_time=4.0, steady_stop=False, write_interval=1.0, controls=COARSE_STEP),
+        Spec("inclined 21.5 step 4e-3", "inclined", "the same with maxDeltaT 4e-3", theta=21.5, controls=COARSE_STEP),
+        Spec(
+            "inclined 21.5 BG",
+            "inclined",
+            "the same (2e-3), lowIRegularisation BarkerGray",
+            theta=21.5,
+            barker_gray=True,
+        ),
+        Spec(
+            "inclined 31",
+            "inclined",
+            "atan(mu_inf) - 0.2 deg (I_theta = 0.82), 5 s",
+            theta=31.0,
+            end_time=5.0,
+            steady_stop=False,
+            write_interval=1.25,
+            controls=COARSE_STEP,
+        ),
+        Spec(
+            "inclined 33",
+            "inclined",
+            "above atan(mu_inf) = 31.2 deg: no steady state, 4 s",
+            theta=33.0,
+            end_time=4.0,
+            steady_stop=False,
+            write_interval=1.0,
+            controls=COARSE_STEP,
+        ),
         # a layer at rest below atan(mu_s) = 21.2 deg
-        Spec("rest 20 cap 1e-2", "rest", "20 deg from rest, tutorial cap nuMax 1e-2, 1 s", theta=20.0,
-             end_time=1.0, steady_stop=False, write_interval=0.25, controls={"maxDeltaT": 1e-3}, reg="cap",
-             reg_values={"nuMax": 1e-2, "nuMin": 1e-7}),
-        Spec("rest 20 cap 1 (2 corr.)", "rest", "20 deg, cap nuMax 1, tutorial's 2 pressure correctors",
-             **{**stiff_rest, "fv_solution": {}}, reg="cap", reg_values={"nuMax": 1.0, "nuMin": 1e-7}),
-        Spec("rest 20 cap 1", "rest", "20 deg, cap nuMax 1, 4 correctors, 0.1 s", **stiff_rest, reg="cap",
-             reg_values={"nuMax": 1.0, "nuMin": 1e-7}),
-        Spec("rest 20 additive", "rest", "20 deg, additive delta 1e-3 1/s, 4 correctors", **stiff_rest,
-             reg="additive", reg_values={"delta": 1e-3}),
-        Spec("rest 20 Papanastasiou", "rest", "20 deg, Papanastasiou m 1e3 s, 4 correctors", **stiff_rest,
-             reg="Papanastasiou", reg_values={"m": 1e3}),
-        Spec("rest 20 none", "rest", "20 deg, regularisation none (nu = 1e150 at rest), fixed step 1e-3",
-             **{**stiff_rest, "controls": {"adjustTimeStep": False, "deltaT": 1e-3}}, reg="none", timeout=120),
-        Spec("rest 20 BG cap 1", "rest", "20 deg, BarkerGray, cap nuMax 1, 1.2 s", **bg_rest, reg="cap",
-             reg_values={"nuMax": 1.0, "nuMin": 1e-7}, barker_gray=True),
-        Spec("rest 20 BG additive", "rest", "20 deg, BarkerGray, additive 1e-3", **bg_rest, reg="additive",
-             reg_values={"delta": 1e-3}, barker_gray=True),
-        Spec("rest 20 BG Papanastasiou", "rest", "20 deg, BarkerGray, Papanastasiou 1e3", **bg_rest,
-             reg="Papanastasiou", reg_values={"m": 1e3}, barker_gray=True),
-        Spec("rest 20 BG none", "rest", "20 deg, BarkerGray, none, fixed step 1e-3",
-             **{**bg_rest, "controls": {"adjustTimeStep": False, "deltaT": 1e-3}}, reg="none",
-             barker_gray=True, timeout=120),
+        Spec(
+            "rest 20 cap 1e-2",
+            "rest",
+            "20 deg from rest, tutorial cap nuMax 1e-2, 1 s",
+            theta=20.0,
+            end_time=1.0,
+            steady_stop=False,
+            write_interval=0.25,
+            controls={"maxDeltaT": 1e-3},
+            reg="cap",
+            reg_values={"nuMax": 1e-2, "nuMin": 1e-7},
+        ),
+        Spec(
+            "rest 20 cap 1 (2 corr.)",
+            "rest",
+            "20 deg, cap nuMax 1, tutorial's 2 pressure correctors",
+            **{**stiff_rest, "fv_solution": {}},
+            reg="cap",
+            reg_values={"nuMax": 1.0, "nuMin": 1e-7},
+        ),
+        Spec(
+            "rest 20 cap 1",
+            "rest",
+            "20 deg, cap nuMax 1, 4 correctors, 0.1 s",
+            **stiff_rest,
+            reg="cap",
+            reg_values={"nuMax": 1.0, "nuMin": 1e-7},
+        ),
+        Spec(
+            "rest 20 additive",
+            "rest",
+            "20 deg, additive delta 1e-3 1/s, 4 correctors",
+            **stiff_rest,
+            reg="additive",
+            reg_values={"delta": 1e-3},
+        ),
+        Spec(
+            "rest 20 Papanastasiou",
+            "rest",
+            "20 deg, Papanastasiou m 1e3 s, 4 correctors",
+            **stiff_rest,
+            reg="Papanastasiou",
+            reg_values={"m": 1e3},
+        ),
+        Spec(
+            "rest 20 none",
+            "rest",
+            "20 deg, regularisation none (nu = 1e150 at rest), fixed step 1e-3",
+            **{**stiff_rest, "controls": {"adjustTimeStep": False, "deltaT": 1e-3}},
+            reg="none",
+            timeout=120,
+        ),
+        Spec(
+            "rest 20 BG cap 1",
+            "rest",
+            "20 deg, BarkerGray, cap nuMax 1, 1.2 s",
+            **bg_rest,
+            reg="cap",
+            reg_values={"nuMax": 1.0, "nuMin": 1e-7},
+            barker_gray=True,
+        ),
+        Spec(
+            "rest 20 BG additive",
+            "rest",
+            "20 deg, BarkerGray, additive 1e-3",
+            **bg_rest,
+            reg="additive",
+            reg_values={"delta": 1e-3},
+            barker_gray=True,
+        ),
+        Spec(
+            "rest 20 BG Papanastasiou",
+            "rest",
+            "20 deg, BarkerGray, Papanastasiou 1e3",
+            **bg_rest,
+            reg="Papanastasiou",
+            reg_values={"m": 1e3},
+            barker_gray=True,
+        ),
+        Spec(
+            "rest 20 BG none",
+            "rest",
+            "20 deg, BarkerGray, none, fixed step 1e-3",
+            **{**bg_rest, "controls": {"adjustTimeStep": False, "deltaT": 1e-3}},
+            reg="none",
+            barker_gray=True,
+            timeout=120,
+        ),
         # plane shear from rest (walls moving, gammaDot = 0 in every cell at t = 0)
         Spec("shear none", "shear", "from rest, regularisation none", reg="none", timeout=300),
-        Spec("shear additive", "shear", "from rest, additive delta 1e-3", reg="additive",
-             reg_values={"delta": 1e-3}),
-        Spec("shear Papanastasiou", "shear", "from rest, Papanastasiou m 1e3", reg="Papanastasiou",
-             reg_values={"m": 1e3}),
-        Spec("shear BG additive", "shear", "from rest, BarkerGray + additive 1e-3", reg="additive",
-             reg_values={"delta": 1e-3}, barker_gray=True),
-        Spec("shear BG Papanastasiou", "shear", "from rest, BarkerGray + Papanastasiou 1e3",
-             reg="Papanastasiou", reg_values={"m": 1e3}, barker_gray=True),
+        Spec("shear additive", "shear", "from rest, additive delta 1e-3", reg="additive", reg_values={"delta": 1e-3}),
+        Spec(
+            "shear Papanastasiou", "shear", "from rest, Papanastasiou m 1e3", reg="Papanastasiou", reg_values={"m": 1e3}
+        ),
+        Spec(
+            "shear BG additive",
+            "shear",
+            "from rest, BarkerGray + additive 1e-3",
+            reg="additive",
+            reg_values={"delta": 1e-3},
+            barker_gray=True,
+        ),
+        Spec(
+            "shear BG Papanastasiou",
+            "shear",
+            "from rest, BarkerGray + Papanastasiou 1e3",
+            reg="Papanastasiou",
+            reg_values={"m": 1e3},
+            barker_gray=True,
+        ),
         # column collapse with a viscosity at rest `factor` times the typical one
-        Spec("column cap", "column", f"cap nuMax = {factor:g} nu_c = {factor * typ['nu']:.3g} m2/s", reg="cap",
-             reg_values={"nuMax": float(f"{factor * typ['nu']:.3g}"), "nuMin": 1e-5}, write_interval=0.0714),
-        Spec("column additive", "column", f"additive delta = gammaDot_c/{factor:g} = "
-             f"{typ['gammaDot'] / factor:.3g} 1/s", reg="additive",
-             reg_values={"delta": float(f"{typ['gammaDot'] / factor:.3g}")}, write_interval=0.0714),
-        Spec("column Papanastasiou", "column", f"Papanastasiou m = {factor:g}/gammaDot_c = "
-             f"{factor / typ['gammaDot']:.3g} s", reg="Papanastasiou",
-             reg_values={"m": float(f"{factor / typ['gammaDot']:.3g}")}, write_interval=0.0714),
+        Spec(
+            "column cap",
+            "column",
+            f"cap nuMax = {factor:g} nu_c = {factor * typ['nu']:.3g} m2/s",
+            reg="cap",
+            reg_values={"nuMax": float(f"{factor * typ['nu']:.3g}"), "nuMin": 1e-5},
+            write_interval=0.0714,
+        ),
+        Spec(
+            "column additive",
+            "column",
+            f"additive delta = gammaDot_c/{factor:g} = {typ['gammaDot'] / factor:.3g} 1/s",
+            reg="additive",
+            reg_values={"delta": float(f"{typ['gammaDot'] / factor:.3g}")},
+            write_interval=0.0714,
+        ),
+        Spec(
+            "column Papanastasiou",
+            "column",
+            f"Papanastasiou m = {factor:g}/gammaDot_c = {factor / typ['gammaDot']:.3g} s",
+            reg="Papanastasiou",
+            reg_values={"m": float(f"{factor / typ['gammaDot']:.3g}")},
+            write_interval=0.0714,
+        ),
     ]
     return out
 
 
-TABLE_COLUMNS = ["case", "setting", "steps", "deltaT min / median [s]", "Co max", "U iter/step median (max)",
-                 "p iter/step median (max)", "PIMPLE iter/step", "max abs(U) [m/s]", "nu range [m2/s]", "result"]
+TABLE_COLUMNS = [
+    "case",
+    "setting",
+    "steps",
+    "deltaT min / median [s]",
+    "Co max",
+    "U iter/step median (max)",
+    "p iter/step median (max)",
+    "PIMPLE iter/step",
+    "max abs(U) [m/s]",
+    "nu range [m2/s]",
+    "result",
+]
 
 
 def markdown_table(runs: Sequence[ExtremeRun]) -> str:
@@ -839,11 +1062,16 @@ def plot(runs: Sequence[ExtremeRun], specs: Sequence[Spec], path: Path) -> Path:
         s = by[r.name]
         if s.kind == "inclined" and r.ended:
             t, u = mean_velocity_history(r.case / "log.pimpleFoam")
-            line, = a.plot(t, u, label=s.name)
+            (line,) = a.plot(t, u, label=s.name)
             if s.theta < 31.2:
                 a.axhline(bagnold_reference(s)["mean"], color=line.get_color(), ls=":", lw=1)
-    a.set(xlabel="t [s]", ylabel="depth-averaged u [m/s]", yscale="log", xscale="log",
-          title="incline from rest (dotted: Bagnold mean)")
+    a.set(
+        xlabel="t [s]",
+        ylabel="depth-averaged u [m/s]",
+        yscale="log",
+        xscale="log",
+        title="incline from rest (dotted: Bagnold mean)",
+    )
     a.legend(fontsize=8)
     a = ax[0, 1]
     for r in runs:
@@ -851,28 +1079,44 @@ def plot(runs: Sequence[ExtremeRun], specs: Sequence[Spec], path: Path) -> Path:
         if s.kind == "rest" and r.ended and not r.scan.nonfinite:
             y = cell_y(r)
             ux = last_fields(r, "U")["U"].reshape(-1, 3)[:, 0]
-            line, = a.plot(ux, y / 0.02, ".-", ms=3, label=s.name.replace("rest 20 ", ""))
+            (line,) = a.plot(ux, y / 0.02, ".-", ms=3, label=s.name.replace("rest 20 ", ""))
             if s.barker_gray:
                 ref = bagnold_reference(s)
                 from ektfoam.validation import bagnold
 
                 yy = np.linspace(0, 0.02, 100)
-                a.plot(bagnold.bagnold_velocity(yy, 0.02, s.theta, ref["I"], 1e-3, 0.56), yy / 0.02, ":",
-                       color=line.get_color())
+                a.plot(
+                    bagnold.bagnold_velocity(yy, 0.02, s.theta, ref["I"], 1e-3, 0.56),
+                    yy / 0.02,
+                    ":",
+                    color=line.get_color(),
+                )
             elif s.reg != "none":
                 from ektfoam.model import EKT
 
                 kind, v = creep_reference(s, EKT(0.7, 0.5).mu_s)
                 yy = np.linspace(0, 0.02, 100)
-                uu = (G * math.sin(math.radians(s.theta)) * yy * (0.04 - yy) / (2 * v)) if kind == "nusselt" \
-                    else v * yy
+                uu = (G * math.sin(math.radians(s.theta)) * yy * (0.04 - yy) / (2 * v)) if kind == "nusselt" else v * yy
                 a.plot(uu, yy / 0.02, ":", color=line.get_color())
-    a.set(xscale="log", xlabel="u [m/s]", ylabel="y/h", xlim=(1e-7, 1),
-          title="20 deg < atan(mu_s): creep (dotted: theory)")
+    a.set(
+        xscale="log",
+        xlabel="u [m/s]",
+        ylabel="y/h",
+        xlim=(1e-7, 1),
+        title="20 deg < atan(mu_s): creep (dotted: theory)",
+    )
     a.legend(fontsize=7)
     a = ax[1, 0]
-    shown = ("planeShear", "inclined 25", "inclined 21.5 step 4e-3", "inclined 33", "column", "column cap",
-             "rest 20 cap 1", "rest 20 none")
+    shown = (
+        "planeShear",
+        "inclined 25",
+        "inclined 21.5 step 4e-3",
+        "inclined 33",
+        "column",
+        "column cap",
+        "rest 20 cap 1",
+        "rest 20 none",
+    )
     for r in runs:
         if r.steps.steps and r.name in shown:
             a.plot(r.steps.times, r.steps.deltaT, lw=1.2, label=r.name)
@@ -883,10 +1127,21 @@ def plot(runs: Sequence[ExtremeRun], specs: Sequence[Spec], path: Path) -> Path:
     vu = [r.steps.velocity_iterations() for r in runs if r.steps.steps]
     vp = [r.steps.pressure_iterations() for r in runs if r.steps.steps]
     pos = np.arange(len(names))
-    a.boxplot([v[np.isfinite(v)] for v in vu], positions=pos - 0.2, widths=0.35, showfliers=False,
-              medianprops={"color": "black"})
-    a.boxplot([v[np.isfinite(v)] for v in vp], positions=pos + 0.2, widths=0.35, showfliers=False,
-              boxprops={"color": "tab:red"}, medianprops={"color": "tab:red"})
+    a.boxplot(
+        [v[np.isfinite(v)] for v in vu],
+        positions=pos - 0.2,
+        widths=0.35,
+        showfliers=False,
+        medianprops={"color": "black"},
+    )
+    a.boxplot(
+        [v[np.isfinite(v)] for v in vp],
+        positions=pos + 0.2,
+        widths=0.35,
+        showfliers=False,
+        boxprops={"color": "tab:red"},
+        medianprops={"color": "tab:red"},
+    )
     a.set_xticks(pos, names, rotation=70, fontsize=7)
     a.set(yscale="log", ylabel="iterations per step", title="linear-solver iterations per step (black U, red p)")
     fig.tight_layout()
@@ -904,8 +1159,11 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--work", type=Path, required=True, help="folder for the clones (created)")
     ap.add_argument("--docs", type=Path, default=None, help="docs folder to update (extremes.md, figures/)")
     ap.add_argument("--only", nargs="*", default=None, help="names of the specs to run (default: all)")
-    ap.add_argument("--reuse", action="store_true",
-                    help="summarise a case folder that already holds the solver log instead of running it")
+    ap.add_argument(
+        "--reuse",
+        action="store_true",
+        help="summarise a case folder that already holds the solver log instead of running it",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -916,13 +1174,20 @@ def run(args: argparse.Namespace) -> int:
         t0 = time.perf_counter()
         case = args.work / slug(s.name)
         if args.reuse and (case / f"log.{s.application}").is_file():
-            r = summarise(s.name, case, s.setting, s.application, 0 if log_ended(case / f"log.{s.application}")
-                          else 1, math.nan, keep=("alpha.granular",))
+            r = summarise(
+                s.name,
+                case,
+                s.setting,
+                s.application,
+                0 if log_ended(case / f"log.{s.application}") else 1,
+                math.nan,
+                keep=("alpha.granular",),
+            )
         else:
             r = run_spec(s, args.work, keep=("alpha.granular",))
         try:
             _, r.result = measure(s, r)
-        except Exception as exc:  # noqa: BLE001 - report, do not stop the matrix
+        except Exception as exc:
             r.result = f"measurement failed: {exc}"
         runs.append(r)
         print(f"{s.name}: {r.result} ({time.perf_counter() - t0:.1f} s)", flush=True)

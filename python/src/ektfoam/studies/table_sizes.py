@@ -3,6 +3,7 @@
 ``ektfoam table-study --output docs`` writes ``docs/tables-study.md`` and
 ``docs/figures/tables-study.png``.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -23,18 +24,29 @@ def study_rows(tolerances=TOLERANCES, materials=MATERIALS):
     try:
         from tqdm import tqdm
     except ImportError:  # pragma: no cover
+
         def tqdm(x, **_):
             return x
+
     rows = []
     jobs = [(m, t) for m in materials for t in tolerances]
     for (e_n, mu_p), tol in tqdm(jobs, desc="tables", unit="table"):
         t0 = time.perf_counter()
         table = build_ekt_table(EKT(e_n, mu_p), tol, I_MIN, I_MAX)
         err = table.header["certifiedError"]
-        rows.append({"e_n": e_n, "mu_p": mu_p, "tolerance": tol, "nodes": table.n_nodes,
-                     "segments": len(table.segments), "kB": table.nbytes / 1024,
-                     "err_mu": err["mu"], "err_alpha": err["alpha"],
-                     "build_s": time.perf_counter() - t0})
+        rows.append(
+            {
+                "e_n": e_n,
+                "mu_p": mu_p,
+                "tolerance": tol,
+                "nodes": table.n_nodes,
+                "segments": len(table.segments),
+                "kB": table.nbytes / 1024,
+                "err_mu": err["mu"],
+                "err_alpha": err["alpha"],
+                "build_s": time.perf_counter() - t0,
+            }
+        )
     return rows
 
 
@@ -54,14 +66,21 @@ def run_study(outdir: Path) -> None:
     outdir = Path(outdir)
     (outdir / "figures").mkdir(parents=True, exist_ok=True)
     rows = study_rows()
-    md = ["# Table study: size versus certified error", "",
-          f"I in [{I_MIN:g}, {I_MAX:g}], cubic Hermite in ln I (docs/tables.md). "
-          "Made by `ektfoam table-study --output docs`.", "",
-          "| e_n | mu_p | tolerance | nodes | segments | memory [kB] | certified err mu | certified err alpha | build [s] |",
-          "|---|---|---|---|---|---|---|---|---|"]
+    md = [
+        "# Table study: size versus certified error",
+        "",
+        f"I in [{I_MIN:g}, {I_MAX:g}], cubic Hermite in ln I (docs/tables.md). "
+        "Made by `ektfoam table-study --output docs`.",
+        "",
+        "| e_n | mu_p | tolerance | nodes | segments | memory [kB] "
+        "| certified err mu | certified err alpha | build [s] |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for r in rows:
-        md.append(f"| {r['e_n']} | {r['mu_p']} | {r['tolerance']:.0e} | {r['nodes']} | {r['segments']} | "
-                  f"{r['kB']:.1f} | {r['err_mu']:.2e} | {r['err_alpha']:.2e} | {r['build_s']:.2f} |")
+        md.append(
+            f"| {r['e_n']} | {r['mu_p']} | {r['tolerance']:.0e} | {r['nodes']} | {r['segments']} | "
+            f"{r['kB']:.1f} | {r['err_mu']:.2e} | {r['err_alpha']:.2e} | {r['build_s']:.2f} |"
+        )
     md += ["", "![table study](figures/tables-study.png)", ""]
     _atomic_write_text(outdir / "tables-study.md", "\n".join(md))
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
@@ -87,8 +106,12 @@ def run_study(outdir: Path) -> None:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--output", type=Path, default=Path("docs"),
-                        help="the docs folder: tables-study.md and figures/tables-study.png (default docs)")
+    parser.add_argument(
+        "--output",
+        type=Path,
+        default=Path("docs"),
+        help="the docs folder: tables-study.md and figures/tables-study.png (default docs)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:

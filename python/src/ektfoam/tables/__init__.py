@@ -4,9 +4,10 @@ The structure and the interpolation formula are specified in ``docs/tables.md``;
 laws ``EKTtable`` (built in memory) and ``tableFile`` (read from a file written here)
 evaluate exactly the same formula.
 """
-from .table import FORMAT_REVISION, Segment, Table, TableError
+
 from .build import build_ekt_table, build_user_table, certify
 from .io import read_table, write_table
+from .table import FORMAT_REVISION, Segment, Table, TableError
 
 __all__ = [
     "FORMAT_REVISION",

@@ -4,8 +4,10 @@ The certified error is measured, not estimated: the table is evaluated on a chec
 ``CHECK_POINTS`` points inside every interval plus all nodes and both ends, and compared
 with the exact curve there.
 """
+
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -72,6 +74,7 @@ def segment_errors(seg: Segment, exact: Exact, has_alpha: bool = True) -> tuple[
 
 def _fewest(exact: Exact, s0: float, s1: float, tol: float, has_alpha: bool, n_max: int) -> Segment:
     """Smallest interval count meeting ``tol`` (doubling, then bisection on the count)."""
+
     def ok(n: int) -> tuple[bool, Segment]:
         seg = _segment(exact, s0, s1, n)
         e_mu, e_al, _ = segment_errors(seg, exact, has_alpha)
@@ -80,9 +83,7 @@ def _fewest(exact: Exact, s0: float, s1: float, tol: float, has_alpha: bool, n_m
     n, (good, seg) = 1, ok(1)
     while not good:
         if n >= n_max:
-            raise TableError(
-                f"tolerance {tol:g} not reached with {n_max} intervals on ln I in [{s0:.6g}, {s1:.6g}]"
-            )
+            raise TableError(f"tolerance {tol:g} not reached with {n_max} intervals on ln I in [{s0:.6g}, {s1:.6g}]")
         lo, n = n, min(2 * n, n_max)
         good, seg = ok(n)
     hi, best = n, seg
@@ -109,7 +110,7 @@ def certify(table: Table, exact: Exact) -> dict[str, float]:
 
 
 def _build(exact: Exact, cuts: list[float], tol: float, has_alpha: bool, n_max: int) -> list[Segment]:
-    segs = [_fewest(exact, a, b, tol, has_alpha, n_max) for a, b in zip(cuts[:-1], cuts[1:])]
+    segs = [_fewest(exact, a, b, tol, has_alpha, n_max) for a, b in itertools.pairwise(cuts)]
     # neighbours share their end node exactly
     for k in range(len(segs) - 1):
         if segs[k].mu[-1] != segs[k + 1].mu[0] or segs[k].alpha[-1] != segs[k + 1].alpha[0]:
@@ -221,7 +222,8 @@ def build_user_table(
     p_mu = PchipInterpolator(s, mu)
     p_al = PchipInterpolator(s, al)
     exact = Exact(
-        lambda x: p_mu(np.log(x)), lambda x: p_mu.derivative()(np.log(x)),
+        lambda x: p_mu(np.log(x)),
+        lambda x: p_mu.derivative()(np.log(x)),
         lambda x: p_al(np.log(x)) if has_alpha else np.ones_like(x),
         lambda x: p_al.derivative()(np.log(x)) if has_alpha else np.zeros_like(x),
     )

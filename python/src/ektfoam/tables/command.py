@@ -7,6 +7,7 @@ Examples
 ektfoam table --e-n 0.7 --mu-p 0.5 --tolerance 1e-8 --output constant/ektTable
 ektfoam table --csv dem.csv --tolerance 1e-4 --output constant/ektTable
 """
+
 from __future__ import annotations
 
 import argparse
@@ -20,16 +21,24 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.epilog = __doc__.split("Examples\n--------\n", 1)[1]
     parser.add_argument("--e-n", type=float, help="normal restitution e_n, in (0, 1] [-]")
     parser.add_argument("--mu-p", type=float, help="interparticle friction mu_p, >= 0 [-]")
-    parser.add_argument("--tolerance", type=float, default=1e-8,
-                        help="max relative error of mu and alpha, in [1e-13, 1e-2] (default 1e-8)")
+    parser.add_argument(
+        "--tolerance",
+        type=float,
+        default=1e-8,
+        help="max relative error of mu and alpha, in [1e-13, 1e-2] (default 1e-8)",
+    )
     parser.add_argument("--I-min", type=float, default=1e-8, help="lowest tabulated I [-] (default 1e-8)")
     parser.add_argument("--I-max", type=float, default=10.0, help="highest tabulated I [-] (default 10)")
-    parser.add_argument("--below", choices=("asymptote", "clamp"), default="asymptote",
-                        help="below I_min: the theory's I^2 approach to (mu_s, nu_s), or hold (default asymptote)")
-    parser.add_argument("--csv", type=Path,
-                        help="convert a user's curve: CSV with columns I, mu[, phi] (header line optional)")
-    parser.add_argument("--output", type=Path,
-                        help="table file to write (e.g. constant/ektTable)")
+    parser.add_argument(
+        "--below",
+        choices=("asymptote", "clamp"),
+        default="asymptote",
+        help="below I_min: the theory's I^2 approach to (mu_s, nu_s), or hold (default asymptote)",
+    )
+    parser.add_argument(
+        "--csv", type=Path, help="convert a user's curve: CSV with columns I, mu[, phi] (header line optional)"
+    )
+    parser.add_argument("--output", type=Path, help="table file to write (e.g. constant/ektTable)")
 
 
 def _read_csv(path: Path):
@@ -62,12 +71,15 @@ def run(args: argparse.Namespace) -> int:
 
         if args.e_n is None or args.mu_p is None:
             raise ValueError("--e-n and --mu-p are required (or --csv for a user's curve)")
-        table = build_ekt_table(EKT(args.e_n, args.mu_p), args.tolerance, args.I_min, args.I_max,
-                                below=args.below)
+        table = build_ekt_table(EKT(args.e_n, args.mu_p), args.tolerance, args.I_min, args.I_max, below=args.below)
     write_table(table, args.output)
     err = table.header["certifiedError"]
-    print(f"wrote {args.output}: law {table.header['law']}, I in [{table.I_min:g}, {table.I_max:g}], "
-          f"{table.n_nodes} nodes in {len(table.segments)} segments, {table.nbytes / 1024:.1f} kB")
-    print(f"certified max relative error: mu {err['mu']:.2e}, alpha {err['alpha']:.2e} "
-          f"on {err['checkPoints']} check points (tolerance {args.tolerance:g})")
+    print(
+        f"wrote {args.output}: law {table.header['law']}, I in [{table.I_min:g}, {table.I_max:g}], "
+        f"{table.n_nodes} nodes in {len(table.segments)} segments, {table.nbytes / 1024:.1f} kB"
+    )
+    print(
+        f"certified max relative error: mu {err['mu']:.2e}, alpha {err['alpha']:.2e} "
+        f"on {err['checkPoints']} check points (tolerance {args.tolerance:g})"
+    )
     return 0

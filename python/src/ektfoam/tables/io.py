@@ -4,6 +4,7 @@ Writing formats floats with ``repr`` (shortest text that round-trips exactly), s
 reader sees the very numbers Python evaluates. Files are written to a temporary name and
 renamed: a failed write never leaves a half-written table behind.
 """
+
 from __future__ import annotations
 
 import math
@@ -40,7 +41,7 @@ def _num(x: float) -> str:
 
 
 def _list(v) -> str:
-    body = "\n".join(" ".join(_num(x) for x in v[i:i + 4]) for i in range(0, len(v), 4))
+    body = "\n".join(" ".join(_num(x) for x in v[i : i + 4]) for i in range(0, len(v), 4))
     return f"{len(v)}\n(\n{body}\n)"
 
 
@@ -48,35 +49,39 @@ def render(table: Table, object_name: str = "ektTable") -> str:
     """The table file's text."""
     h = table.header
     lines = [_BANNER % object_name, ""]
-    kv = [("formatRevision", str(FORMAT_REVISION)),
-          ("generator", f'"{h.get("generator", "ektfoam")}"'),
-          ("law", str(h.get("law", "EKT")))]
+    kv = [
+        ("formatRevision", str(FORMAT_REVISION)),
+        ("generator", f'"{h.get("generator", "ektfoam")}"'),
+        ("law", str(h.get("law", "EKT"))),
+    ]
     for key in ("e_n", "mu_p", "nu_s"):
         if key in h:
             kv.append((key, _num(h[key])))
     if h.get("source"):
         kv.append(("source", f'"{h["source"]}"'))
-    kv += [("tolerance", _num(h["tolerance"])),
-           ("interpolation", INTERPOLATION),
-           ("belowRange", table.below),
-           ("aboveRange", table.above),
-           ("I_min", _num(table.I_min)),
-           ("I_max", _num(table.I_max)),
-           ("nNodes", str(table.n_nodes)),
-           ("mu_s", _num(table.mu_s)),
-           ("alpha_s", _num(table.alpha_s)),
-           ("hasAlpha", "true" if h.get("hasAlpha", True) else "false")]
+    kv += [
+        ("tolerance", _num(h["tolerance"])),
+        ("interpolation", INTERPOLATION),
+        ("belowRange", table.below),
+        ("aboveRange", table.above),
+        ("I_min", _num(table.I_min)),
+        ("I_max", _num(table.I_max)),
+        ("nNodes", str(table.n_nodes)),
+        ("mu_s", _num(table.mu_s)),
+        ("alpha_s", _num(table.alpha_s)),
+        ("hasAlpha", "true" if h.get("hasAlpha", True) else "false"),
+    ]
     for k, v in kv:
         lines.append(f"{k:<16}{v};")
     err = h.get("certifiedError")
     if err:
-        lines.append(f"certifiedError  {{ mu {_num(err['mu'])}; alpha {_num(err['alpha'])}; "
-                     f"checkPoints {int(err['checkPoints'])}; }}")
+        lines.append(
+            f"certifiedError  {{ mu {_num(err['mu'])}; alpha {_num(err['alpha'])}; "
+            f"checkPoints {int(err['checkPoints'])}; }}"
+        )
     lines.append(f"nSegments       {len(table.segments)};")
     for k, seg in enumerate(table.segments):
-        lines += ["", f"segment{k}", "{",
-                  f"    sStart  {_num(seg.s0)};",
-                  f"    sEnd    {_num(seg.s1)};"]
+        lines += ["", f"segment{k}", "{", f"    sStart  {_num(seg.s0)};", f"    sEnd    {_num(seg.s1)};"]
         for name in ("mu", "dmu", "alpha", "dalpha"):
             lines.append(f"    {name}\n{_list(getattr(seg, name))};")
         lines.append("}")
@@ -141,9 +146,12 @@ def read_table(path: str | os.PathLike[str], *, expect: Mapping[str, float] | No
     interp = _get(d, "interpolation", path)
     if interp != INTERPOLATION:
         raise TableError(f"{path}: interpolation '{interp}' is not '{INTERPOLATION}'")
-    header: dict = {"law": _get(d, "law", path), "generator": d.get("generator", ""),
-                    "tolerance": _float(d, "tolerance", path),
-                    "hasAlpha": bool(d.get("hasAlpha", True))}
+    header: dict = {
+        "law": _get(d, "law", path),
+        "generator": d.get("generator", ""),
+        "tolerance": _float(d, "tolerance", path),
+        "hasAlpha": bool(d.get("hasAlpha", True)),
+    }
     for key in ("e_n", "mu_p", "nu_s"):
         if key in d:
             header[key] = _float(d, key, path)
@@ -170,13 +178,21 @@ def read_table(path: str | os.PathLike[str], *, expect: Mapping[str, float] | No
                 arr = None
             if arr is None or arr.ndim != 1:
                 # foamlib keeps "N ( ... )" as [N, [...]] when the count and the items disagree
-                raise TableError(f"{path}: segment{k} {name} is not a list of numbers "
-                                 "(its size and its items disagree: truncated or edited?)")
+                raise TableError(
+                    f"{path}: segment{k} {name} is not a list of numbers "
+                    "(its size and its items disagree: truncated or edited?)"
+                )
             arrays[name] = arr
         segs.append(Segment(_float(sd, "sStart", path), _float(sd, "sEnd", path), **arrays))
     try:
-        table = Table(segs, _float(d, "mu_s", path), _float(d, "alpha_s", path), header,
-                      below=_get(d, "belowRange", path), above=_get(d, "aboveRange", path))
+        table = Table(
+            segs,
+            _float(d, "mu_s", path),
+            _float(d, "alpha_s", path),
+            header,
+            below=_get(d, "belowRange", path),
+            above=_get(d, "aboveRange", path),
+        )
     except TableError as exc:
         raise TableError(f"{path}: {exc}") from None
     n_nodes = _get(d, "nNodes", path)

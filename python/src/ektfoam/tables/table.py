@@ -2,6 +2,7 @@
 
 See ``docs/tables.md`` for the specification shared with the C++ reader.
 """
+
 from __future__ import annotations
 
 import math
@@ -68,10 +69,14 @@ class Segment:
             raise TableError(f"{where}: mu decreases between nodes {bad} and {bad + 1} (mu(I) must be non-decreasing)")
         if np.any(np.diff(self.alpha) > 0):
             bad = int(np.flatnonzero(np.diff(self.alpha) > 0)[0])
-            raise TableError(f"{where}: alpha increases between nodes {bad} and {bad + 1} (alpha(I) must be non-increasing)")
+            raise TableError(
+                f"{where}: alpha increases between nodes {bad} and {bad + 1} (alpha(I) must be non-increasing)"
+            )
 
 
-def hermite(s: NDArray[np.float64], seg: Segment, y: NDArray[np.float64], m: NDArray[np.float64]) -> NDArray[np.float64]:
+def hermite(
+    s: NDArray[np.float64], seg: Segment, y: NDArray[np.float64], m: NDArray[np.float64]
+) -> NDArray[np.float64]:
     """Cubic Hermite interpolation on one segment (docs/tables.md, same operation order as C++)."""
     h = seg.h
     rh = 1.0 / h
@@ -165,8 +170,8 @@ class Table:
         y_lo = getattr(first, which)[0]
         y_hi = getattr(last, which)[-1]
         y_s = self.mu_s if which == "mu" else self.alpha_s
-        lo = I < self.I_min
-        hi = I >= self.I_max
+        lo = self.I_min > I
+        hi = self.I_max <= I
         inside = ~(lo | hi)
         if np.any(inside):
             s = np.log(I[inside])

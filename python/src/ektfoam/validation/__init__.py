@@ -5,6 +5,7 @@ exposing ``validate(case, spec, outdir) -> list[Check]``. A case names its kind 
 ``system/ektValidation`` (an OpenFOAM dictionary: ``kind planeShear;`` plus optional
 tolerances), read by :func:`ektfoam.validation.spec.read_spec`.
 """
-from .report import Check, format_table, all_passed
+
+from .report import Check, all_passed, format_table
 
 __all__ = ["Check", "format_table", "all_passed"]

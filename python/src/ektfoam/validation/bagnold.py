@@ -25,6 +25,7 @@ A Newtonian film of kinematic viscosity ``nu`` has the Nusselt (half-Poiseuille)
 References: Bagnold (1954), Proc. R. Soc. A 225, 49; GDR MiDi (2004), Eur. Phys. J. E 14,
 341; Jop, Forterre & Pouliquen (2006), Nature 441, 727.
 """
+
 from __future__ import annotations
 
 import math
@@ -64,9 +65,15 @@ def angle_range(law: MuILaw) -> tuple[float, float]:
     return math.degrees(math.atan(law.mu_s)), math.degrees(math.atan(law.mu_inf))
 
 
-def inertial_number(law: MuILaw | Callable[[float], float], theta_deg: float,
-                    mu_s: float | None = None, mu_inf: float | None = None,
-                    I_min: float = 1e-12, I_max: float = 1e6, rtol: float = 1e-13) -> float:
+def inertial_number(
+    law: MuILaw | Callable[[float], float],
+    theta_deg: float,
+    mu_s: float | None = None,
+    mu_inf: float | None = None,
+    I_min: float = 1e-12,
+    I_max: float = 1e6,
+    rtol: float = 1e-13,
+) -> float:
     """The inertial number ``I_theta`` of steady flow at ``theta``: ``mu(I_theta) = tan(theta)``.
 
     Solved by Brent's method on ``log I`` (mu increases with I).
@@ -124,16 +131,16 @@ def inertial_number(law: MuILaw | Callable[[float], float], theta_deg: float,
     return math.exp(s)
 
 
-def bagnold_prefactor(I_theta: float, theta_deg: float, d: float, phi: float,
-                      g: float = G) -> float:
+def bagnold_prefactor(I_theta: float, theta_deg: float, d: float, phi: float, g: float = G) -> float:
     """``A = (2/3) I_theta sqrt(phi g cos(theta)) / d`` [1/(m^1/2 s)], so ``u = A (h^1.5 - (h-z)^1.5)``."""
     theta = _check_angle(theta_deg)
     _check_positive(I_theta=I_theta, d=d, phi=phi, g=g)
     return 2.0 / 3.0 * I_theta * math.sqrt(phi * g * math.cos(theta)) / d
 
 
-def bagnold_velocity(z: ArrayLike, h: float, theta_deg: float, I_theta: float, d: float,
-                     phi: float, g: float = G) -> NDArray[np.float64]:
+def bagnold_velocity(
+    z: ArrayLike, h: float, theta_deg: float, I_theta: float, d: float, phi: float, g: float = G
+) -> NDArray[np.float64]:
     """The Bagnold velocity profile ``u(z)`` [m/s] of a layer of depth ``h``.
 
     .. math:: u(z) = \\frac{2}{3} \\frac{I_\\theta \\sqrt{\\phi g \\cos\\theta}}{d}
@@ -167,32 +174,30 @@ def bagnold_velocity(z: ArrayLike, h: float, theta_deg: float, I_theta: float, d
     if np.any(z < -1e-12 * h) or np.any(z > h * (1 + 1e-12)):
         raise ValueError(f"z must lie in [0, h = {h:g}] m (got {z.min():g} .. {z.max():g})")
     depth = np.clip(h - z, 0.0, None)
-    return bagnold_prefactor(I_theta, theta_deg, d, phi, g) * (h ** 1.5 - depth ** 1.5)
+    return bagnold_prefactor(I_theta, theta_deg, d, phi, g) * (h**1.5 - depth**1.5)
 
 
-def bagnold_surface_velocity(h: float, theta_deg: float, I_theta: float, d: float, phi: float,
-                             g: float = G) -> float:
+def bagnold_surface_velocity(h: float, theta_deg: float, I_theta: float, d: float, phi: float, g: float = G) -> float:
     """``u(h) = (2/3) I_theta sqrt(phi g cos theta) h^1.5 / d`` [m/s]."""
     _check_positive(h=h)
-    return bagnold_prefactor(I_theta, theta_deg, d, phi, g) * h ** 1.5
+    return bagnold_prefactor(I_theta, theta_deg, d, phi, g) * h**1.5
 
 
-def bagnold_mean_velocity(h: float, theta_deg: float, I_theta: float, d: float, phi: float,
-                          g: float = G) -> float:
+def bagnold_mean_velocity(h: float, theta_deg: float, I_theta: float, d: float, phi: float, g: float = G) -> float:
     """Depth-averaged Bagnold velocity ``(1/h) int_0^h u dz = 0.6 u(h)`` [m/s]."""
     return 0.6 * bagnold_surface_velocity(h, theta_deg, I_theta, d, phi, g)
 
 
-def bagnold_shear_rate(z: ArrayLike, h: float, theta_deg: float, I_theta: float, d: float,
-                       phi: float, g: float = G) -> NDArray[np.float64]:
+def bagnold_shear_rate(
+    z: ArrayLike, h: float, theta_deg: float, I_theta: float, d: float, phi: float, g: float = G
+) -> NDArray[np.float64]:
     """``du/dz = I_theta sqrt(phi g cos(theta) (h - z)) / d`` [1/s]."""
     theta = _check_angle(theta_deg)
     z = np.asarray(z, dtype=float)
     return I_theta * np.sqrt(phi * g * math.cos(theta) * np.clip(h - z, 0.0, None)) / d
 
 
-def nusselt_velocity(z: ArrayLike, h: float, theta_deg: float, nu: float,
-                     g: float = G) -> NDArray[np.float64]:
+def nusselt_velocity(z: ArrayLike, h: float, theta_deg: float, nu: float, g: float = G) -> NDArray[np.float64]:
     """Newtonian film: ``u(z) = g sin(theta) z (2 h - z) / (2 nu)`` [m/s].
 
     Examples
@@ -213,8 +218,7 @@ def nusselt_mean_velocity(h: float, theta_deg: float, nu: float, g: float = G) -
     return g * math.sin(theta) * h * h / (3 * nu)
 
 
-def hydrostatic_pressure(z: ArrayLike, h: float, theta_deg: float, rho: float,
-                         g: float = G) -> NDArray[np.float64]:
+def hydrostatic_pressure(z: ArrayLike, h: float, theta_deg: float, rho: float, g: float = G) -> NDArray[np.float64]:
     """``p(z) = rho g cos(theta) (h - z)`` [Pa] (divide by ``rho`` for the kinematic pressure)."""
     theta = _check_angle(theta_deg)
     z = np.asarray(z, dtype=float)

@@ -30,6 +30,7 @@ Checks (tolerances from ``system/ektValidation``):
 (domain)        the front stays two cells away from the far wall
 ==============  ==============================================================================
 """
+
 from __future__ import annotations
 
 import math
@@ -64,6 +65,7 @@ PHASE = "alpha.granular"
 
 
 # --- experimental fits -------------------------------------------------------------------------
+
 
 def _check_a(a: float) -> float:
     a = float(a)
@@ -104,10 +106,11 @@ def height_lube(a: float) -> float:
     (0.5, 1.0, 4.0)
     """
     a = _check_a(a)
-    return a if a < 1.0 else a ** 0.4
+    return a if a < 1.0 else a**0.4
 
 
 # --- reading the case ------------------------------------------------------------------------
+
 
 @dataclass
 class Column:
@@ -127,17 +130,15 @@ def read_column(case: str | Path) -> Column:
     case = Path(case)
     path = case / "constant" / "column"
     if not path.is_file():
-        raise FileNotFoundError(
-            f"{path}: missing; it is written by the case's Allrun from constant/columnParameters"
-        )
+        raise FileNotFoundError(f"{path}: missing; it is written by the case's Allrun from constant/columnParameters")
     d = dictionary(path)
-    get = {k: as_float(d[k], f"{path}: {k}") for k in ("aspectRatio", "L0", "H0", "dx", "Lx", "Ly", "timeScale")
-           if k in d}
+    get = {
+        k: as_float(d[k], f"{path}: {k}") for k in ("aspectRatio", "L0", "H0", "dx", "Lx", "Ly", "timeScale") if k in d
+    }
     missing = {"aspectRatio", "L0", "H0", "dx", "Lx", "Ly", "timeScale"} - set(get)
     if missing:
         raise ValueError(f"{path}: missing entries {sorted(missing)}")
-    return Column(case, get["aspectRatio"], get["L0"], get["H0"], get["dx"], get["Lx"], get["Ly"],
-                  get["timeScale"])
+    return Column(case, get["aspectRatio"], get["L0"], get["H0"], get["dx"], get["Lx"], get["Ly"], get["timeScale"])
 
 
 def _times(case: Path) -> list[str]:
@@ -160,8 +161,7 @@ def deposit_profile(case: str | Path, time: str, C: np.ndarray | None = None) ->
     xs, inverse = np.unique(x, return_inverse=True)
     ys = np.unique(np.round(C[1], 12))
     if xs.size * ys.size != C.shape[1]:
-        raise ValueError(f"{case}: the mesh is not a structured 2D grid ({xs.size} x {ys.size} "
-                         f"!= {C.shape[1]} cells)")
+        raise ValueError(f"{case}: the mesh is not a structured 2D grid ({xs.size} x {ys.size} != {C.shape[1]} cells)")
     edges = np.concatenate([[0.0], 0.5 * (ys[1:] + ys[:-1]), [ys[-1] + 0.5 * (ys[-1] - ys[-2])]])
     dy = np.diff(edges)
     j = np.searchsorted(ys, np.round(C[1], 12))
@@ -194,16 +194,25 @@ def volume_history(log: str | Path) -> tuple[np.ndarray, np.ndarray]:
     if not log.is_file():
         raise FileNotFoundError(f"{log}: no solver log")
     analyzer = BoundingLogAnalyzer(doTimelines=True, doFiles=False)
-    analyzer.addAnalyzer("volume", RegExpLineAnalyzer(
-        "volume", rf"^\s*volIntegrate\(\S*\) of {PHASE.replace('.', '[.]')} = (%f%)",
-        titles=["V"], doTimelines=True, doFiles=False))
+    analyzer.addAnalyzer(
+        "volume",
+        RegExpLineAnalyzer(
+            "volume",
+            rf"^\s*volIntegrate\(\S*\) of {PHASE.replace('.', '[.]')} = (%f%)",
+            titles=["V"],
+            doTimelines=True,
+            doFiles=False,
+        ),
+    )
     with open(log, errors="replace") as fh:
         analyzer.analyze(fh)
     lines = analyzer.getAnalyzer("volume").lines
     t = np.asarray(lines.getTimes(), float)
     if t.size == 0:
-        raise ValueError(f"{log}: no 'volIntegrate(...) of {PHASE}' lines; the controlDict needs the "
-                         "'granular' volFieldValue function object with 'log true'")
+        raise ValueError(
+            f"{log}: no 'volIntegrate(...) of {PHASE}' lines; the controlDict needs the "
+            "'granular' volFieldValue function object with 'log true'"
+        )
     return t, np.asarray(lines.getValues("V"), float)
 
 
@@ -212,10 +221,10 @@ class Deposit:
     """The collapse as the validation sees it."""
 
     column: Column
-    times: np.ndarray           #: written times [s]
-    front: np.ndarray           #: front position L(t) [m]
-    height: np.ndarray          #: H(t) = max h [m]
-    x: np.ndarray               #: cell-column centres [m]
+    times: np.ndarray  #: written times [s]
+    front: np.ndarray  #: front position L(t) [m]
+    height: np.ndarray  #: H(t) = max h [m]
+    x: np.ndarray  #: cell-column centres [m]
     profiles: list[np.ndarray]  #: h(x) at every written time [m]
 
     @property
@@ -251,6 +260,7 @@ def analyse(case: str | Path) -> Deposit:
 
 # --- validation --------------------------------------------------------------------------------
 
+
 def _tolerances(spec: dict[str, Any]) -> dict[str, float]:
     out = dict(DEFAULTS)
     for key in DEFAULTS:
@@ -267,10 +277,16 @@ def runout_check(a: float, runout: float, band: float) -> Check:
     lo_t, hi_t = (1 - band) * lo, (1 + band) * hi
     # distance outside the band, relative to the nearer bound (0 inside)
     error = max(lo_t - runout, runout - hi_t, 0.0) / (lo_t if runout < lo_t else hi_t)
-    return Check("runout (L - L0)/L0", runout, 0.5 * (lo + hi), error, 0.0,
-                 note=f"experiments {lo:.3g} (Lube 2005) .. {hi:.3g} (Lajeunesse 2005), accepted "
-                      f"{lo_t:.3g} .. {hi_t:.3g}; mu(I) continuum of Lagree et al. 2011: "
-                      f"{runout_lagree(a):.3g}")
+    return Check(
+        "runout (L - L0)/L0",
+        runout,
+        0.5 * (lo + hi),
+        error,
+        0.0,
+        note=f"experiments {lo:.3g} (Lube 2005) .. {hi:.3g} (Lajeunesse 2005), accepted "
+        f"{lo_t:.3g} .. {hi_t:.3g}; mu(I) continuum of Lagree et al. 2011: "
+        f"{runout_lagree(a):.3g}",
+    )
 
 
 def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
@@ -280,26 +296,60 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
     col = dep.column
     checks = [runout_check(col.a, dep.runout, tol["runoutBand"])]
     Href = height_lube(col.a)
-    checks.append(Check("deposit height H/L0", dep.final_height, Href, abs(dep.final_height / Href - 1),
-                        tol["heightBand"], note="Lube et al. 2005 fit; H = max of the thickness sum(alpha dy)"))
+    checks.append(
+        Check(
+            "deposit height H/L0",
+            dep.final_height,
+            Href,
+            abs(dep.final_height / Href - 1),
+            tol["heightBand"],
+            note="Lube et al. 2005 fit; H = max of the thickness sum(alpha dy)",
+        )
+    )
     t = dep.times
     late = t >= t[0] + 0.8 * (t[-1] - t[0])
     i0 = int(np.nonzero(late)[0][0])
     moved = float(abs(dep.front[-1] - dep.front[i0]) / col.L0)
     dx = np.gradient(dep.x) if dep.x.size > 1 else np.ones(1)
     change = float(np.sum(np.abs(dep.profiles[-1] - dep.profiles[i0]) * dx) / np.sum(dep.profiles[-1] * dx))
-    checks.append(Check("deposit change, last 20 %", change, 0.0, change, tol["arrest"],
-                        note=f"sum |h(t_end) - h({t[i0]:.4g} s)| dx / volume: the deposit has stopped "
-                             f"(front moved {moved:.3g} L0 meanwhile; the thin tip erodes by VOF smearing)"))
+    checks.append(
+        Check(
+            "deposit change, last 20 %",
+            change,
+            0.0,
+            change,
+            tol["arrest"],
+            note=f"sum |h(t_end) - h({t[i0]:.4g} s)| dx / volume: the deposit has stopped "
+            f"(front moved {moved:.3g} L0 meanwhile; the thin tip erodes by VOF smearing)",
+        )
+    )
     gap = float((col.Lx - dep.front[-1]) / col.dx)
-    checks.append(Check("front to far wall", gap, 2.0, 0.0 if gap >= 2 else 1.0, 0.5, unit="cells",
-                        note="the front must not reach the far wall (raise domainLength)"))
+    checks.append(
+        Check(
+            "front to far wall",
+            gap,
+            2.0,
+            0.0 if gap >= 2 else 1.0,
+            0.5,
+            unit="cells",
+            note="the front must not reach the far wall (raise domainLength)",
+        )
+    )
     app = str(dictionary(case / "system" / "controlDict").get("application", "interFoam"))
-    tv, V = volume_history(case / f"log.{app}")
+    _tv, V = volume_history(case / f"log.{app}")
     V0 = col.L0 * col.H0 * col.dx
     dm = float(abs(V[-1] / V0 - 1))
-    checks.append(Check("granular volume", float(V[-1]), V0, dm, tol["mass"], unit="m3",
-                        note="log volIntegrate(alpha.granular) against L0 H0 dz"))
+    checks.append(
+        Check(
+            "granular volume",
+            float(V[-1]),
+            V0,
+            dm,
+            tol["mass"],
+            unit="m3",
+            note="log volIntegrate(alpha.granular) against L0 H0 dz",
+        )
+    )
     plot_deposit([dep], outdir / "columnCollapse_deposit.png")
     return checks
 
@@ -315,12 +365,13 @@ def plot_deposit(deposits: list[Deposit], path: Path) -> Path:
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.8), constrained_layout=True)
     for dep in deposits:
         c = dep.column
-        line, = ax[0].plot(dep.x / c.L0, dep.profiles[-1] / c.L0, "-", label=f"a = {c.a:g}")
+        (line,) = ax[0].plot(dep.x / c.L0, dep.profiles[-1] / c.L0, "-", label=f"a = {c.a:g}")
         ax[0].plot([0, 1, 1], [c.a, c.a, 0], ":", color=line.get_color(), lw=0.8)
         for r in (runout_lube(c.a), runout_lajeunesse(c.a)):
             ax[0].plot(1 + r, 0, "v", color=line.get_color(), ms=6)
-        ax[1].plot(dep.times / c.time_scale, (dep.front - c.L0) / c.L0, "-", color=line.get_color(),
-                   label=f"a = {c.a:g}")
+        ax[1].plot(
+            dep.times / c.time_scale, (dep.front - c.L0) / c.L0, "-", color=line.get_color(), label=f"a = {c.a:g}"
+        )
     ax[0].set_xlabel(r"$x / L_0$")
     ax[0].set_ylabel(r"$h / L_0$ (final; dotted: initial)")
     ax[0].set_title("deposit (triangles: Lube / Lajeunesse runout)")

@@ -3,6 +3,7 @@
 Prints the table of checks, writes PNG plots into ``CASE/validation/`` (or ``--output``),
 and exits 1 when a check fails (2 on bad input).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -16,8 +17,9 @@ from .spec import KINDS, read_spec
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("case", type=Path, help="finished OpenFOAM case with system/ektValidation")
-    parser.add_argument("--output", type=Path, default=None,
-                        help="folder for plots and results.json (default CASE/validation)")
+    parser.add_argument(
+        "--output", type=Path, default=None, help="folder for plots and results.json (default CASE/validation)"
+    )
 
 
 def validate_case(case: Path, outdir: Path | None = None):
@@ -30,8 +32,9 @@ def validate_case(case: Path, outdir: Path | None = None):
     outdir.mkdir(parents=True, exist_ok=True)
     module = importlib.import_module(KINDS[spec["kind"]])
     checks = module.validate(case, spec, outdir)
-    (outdir / "results.json").write_text(json.dumps(
-        [dict(c.__dict__, passed=c.passed) for c in checks], indent=1, default=float))
+    (outdir / "results.json").write_text(
+        json.dumps([dict(c.__dict__, passed=c.passed) for c in checks], indent=1, default=float)
+    )
     return spec, checks
 
 

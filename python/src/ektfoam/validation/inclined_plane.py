@@ -28,6 +28,7 @@ The mean-velocity history comes from the solver log (the ``meanVelocity`` volFie
 function object prints ``volAverage(region0) of U = (...)`` every step), read with PyFoam's
 log analysis.
 """
+
 from __future__ import annotations
 
 import math
@@ -41,8 +42,14 @@ from ..cases.read import as_float, cell_centres, dictionary, latest_time, scalar
 from . import bagnold
 from .report import Check
 
-__all__ = ["InclinedPlaneCase", "read_case", "reference_profile", "mean_velocity_history",
-           "steady_state_time", "validate"]
+__all__ = [
+    "InclinedPlaneCase",
+    "read_case",
+    "reference_profile",
+    "mean_velocity_history",
+    "steady_state_time",
+    "validate",
+]
 
 #: default tolerances (``system/ektValidation`` overrides)
 DEFAULTS: dict[str, float] = {
@@ -63,20 +70,20 @@ class InclinedPlaneCase:
 
     case: Path
     time: str
-    theta: float            #: inclination [deg]
-    g: float                #: gravity [m/s2]
-    h: float                #: layer depth [m] (mesh extent normal to the bed)
-    z: np.ndarray           #: cell-centre distance from the bed [m]
-    u: np.ndarray           #: along-slope velocity [m/s]
-    p: np.ndarray           #: pressure as the solver writes it
-    p_kinematic: bool       #: True when p is p/rho [m2/s2] (pimpleFoam), False in Pa
+    theta: float  #: inclination [deg]
+    g: float  #: gravity [m/s2]
+    h: float  #: layer depth [m] (mesh extent normal to the bed)
+    z: np.ndarray  #: cell-centre distance from the bed [m]
+    u: np.ndarray  #: along-slope velocity [m/s]
+    p: np.ndarray  #: pressure as the solver writes it
+    p_kinematic: bool  #: True when p is p/rho [m2/s2] (pimpleFoam), False in Pa
     transport: dict[str, Any]
-    model: str              #: "granularMuI" or "Newtonian"
-    fields: dict[str, np.ndarray] = field(default_factory=dict)   #: optional I, muI ...
-    multiphase: bool = False        #: interFoam: layer under air
+    model: str  #: "granularMuI" or "Newtonian"
+    fields: dict[str, np.ndarray] = field(default_factory=dict)  #: optional I, muI ...
+    multiphase: bool = False  #: interFoam: layer under air
     h_initial: float = float("nan")  #: interFoam: the layer depth set up by Allrun [m]
-    H: float = float("nan")          #: mesh height [m] (interFoam: top of the air)
-    rho_air: float = 0.0             #: interFoam: air density [kg/m3]
+    H: float = float("nan")  #: mesh height [m] (interFoam: top of the air)
+    rho_air: float = 0.0  #: interFoam: air density [kg/m3]
     alpha_range: tuple[float, float] = (1.0, 1.0)  #: interFoam: min, max of alpha in the layer
 
 
@@ -193,9 +200,23 @@ def read_case(case: str | Path, time: str | None = None) -> InclinedPlaneCase:
         inside = z < h
         arange = (float(alpha[inside].min()), float(alpha[inside].max()))
     return InclinedPlaneCase(
-        case=case, time=time, theta=theta, g=g, h=h, z=z, u=U[0][order], p=p[order],
-        p_kinematic=kinematic, transport=ref_transport, model=model, fields=extra,
-        multiphase=multiphase, h_initial=h0, H=y1 - y0, rho_air=rho_air, alpha_range=arange,
+        case=case,
+        time=time,
+        theta=theta,
+        g=g,
+        h=h,
+        z=z,
+        u=U[0][order],
+        p=p[order],
+        p_kinematic=kinematic,
+        transport=ref_transport,
+        model=model,
+        fields=extra,
+        multiphase=multiphase,
+        h_initial=h0,
+        H=y1 - y0,
+        rho_air=rho_air,
+        alpha_range=arange,
     )
 
 
@@ -212,12 +233,13 @@ class _JopForterrePouliquen:
 
     def __init__(self, mu_s: float, mu_2: float, I_0: float) -> None:
         if not (0 <= mu_s < mu_2 and I_0 > 0):
-            raise ValueError(f"JopForterrePouliquen: need 0 <= mu_s < mu_2 and I_0 > 0 "
-                             f"(got mu_s {mu_s}, mu_2 {mu_2}, I_0 {I_0})")
+            raise ValueError(
+                f"JopForterrePouliquen: need 0 <= mu_s < mu_2 and I_0 > 0 (got mu_s {mu_s}, mu_2 {mu_2}, I_0 {I_0})"
+            )
         self.mu_s, self.mu_inf, self.I_0 = mu_s, mu_2, I_0
 
-    def mu(self, I):  # noqa: N803
-        I = np.asarray(I, float)  # noqa: N806
+    def mu(self, I):
+        I = np.asarray(I, float)
         return self.mu_s + (self.mu_inf - self.mu_s) * I / (self.I_0 + I)
 
 
@@ -232,10 +254,12 @@ def reference_law(transport: dict[str, Any], where: str = "transportProperties")
 
         return EKT(_coeff(coeffs, "e_n", where), _coeff(coeffs, "mu_p", where))
     if law == "JopForterrePouliquen":
-        return _JopForterrePouliquen(_coeff(coeffs, "mu_s", where), _coeff(coeffs, "mu_2", where),
-                                     _coeff(coeffs, "I_0", where))
-    raise ValueError(f"{where}: law {law!r}: the inclined-plane validation knows EKTtable, "
-                     "EKTdirect and JopForterrePouliquen")
+        return _JopForterrePouliquen(
+            _coeff(coeffs, "mu_s", where), _coeff(coeffs, "mu_2", where), _coeff(coeffs, "I_0", where)
+        )
+    raise ValueError(
+        f"{where}: law {law!r}: the inclined-plane validation knows EKTtable, EKTdirect and JopForterrePouliquen"
+    )
 
 
 @dataclass
@@ -243,9 +267,9 @@ class Reference:
     """The analytic solution the case is compared with."""
 
     name: str
-    u: Any                  #: callable u(z) [m/s]
-    u_surface: float        #: u(h) [m/s]
-    u_mean: float           #: depth average [m/s]
+    u: Any  #: callable u(z) [m/s]
+    u_surface: float  #: u(h) [m/s]
+    u_mean: float  #: depth average [m/s]
     I_theta: float = float("nan")
     phi: float = float("nan")
     d: float = float("nan")
@@ -274,7 +298,9 @@ def reference_profile(c: InclinedPlaneCase) -> Reference:
         u=lambda z: bagnold.bagnold_velocity(z, c.h, c.theta, I_theta, d, phi, c.g),
         u_surface=bagnold.bagnold_surface_velocity(c.h, c.theta, I_theta, d, phi, c.g),
         u_mean=bagnold.bagnold_mean_velocity(c.h, c.theta, I_theta, d, phi, c.g),
-        I_theta=I_theta, phi=phi, d=d,
+        I_theta=I_theta,
+        phi=phi,
+        d=d,
     )
 
 
@@ -287,9 +313,16 @@ def mean_velocity_history(log: str | Path, field_name: str = "U") -> tuple[np.nd
     if not log.is_file():
         raise FileNotFoundError(f"{log}: no solver log")
     analyzer = BoundingLogAnalyzer(doTimelines=True, doFiles=False)
-    analyzer.addAnalyzer("meanU", RegExpLineAnalyzer(
-        "meanU", rf"^\s*volAverage\(\S*\) of {field_name} = \((%f%) (%f%) (%f%)\)",
-        titles=["x", "y", "z"], doTimelines=True, doFiles=False))
+    analyzer.addAnalyzer(
+        "meanU",
+        RegExpLineAnalyzer(
+            "meanU",
+            rf"^\s*volAverage\(\S*\) of {field_name} = \((%f%) (%f%) (%f%)\)",
+            titles=["x", "y", "z"],
+            doTimelines=True,
+            doFiles=False,
+        ),
+    )
     with open(log, errors="replace") as fh:
         analyzer.analyze(fh)
     lines = analyzer.getAnalyzer("meanU").lines
@@ -322,8 +355,9 @@ def _tolerances(spec: dict[str, Any]) -> dict[str, float]:
     return out
 
 
-def _plot(c: InclinedPlaneCase, ref: Reference, outdir: Path, t: np.ndarray, um: np.ndarray,
-          t_steady: float, band: float) -> Path:
+def _plot(
+    c: InclinedPlaneCase, ref: Reference, outdir: Path, t: np.ndarray, um: np.ndarray, t_steady: float, band: float
+) -> Path:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -344,7 +378,7 @@ def _plot(c: InclinedPlaneCase, ref: Reference, outdir: Path, t: np.ndarray, um:
     ax[1].axvline(0, color="k", lw=0.5)
     ax[1].set_xlabel(r"$(u - u_{ref}) / u_{ref}(h)$ [%]")
     ax[1].set_ylabel(r"$z / h$")
-    ax[1].set_title(f"RMS {100 * np.sqrt(np.mean(err ** 2)):.3g} %")
+    ax[1].set_title(f"RMS {100 * np.sqrt(np.mean(err**2)):.3g} %")
     if "I" in c.fields:
         ax[2].semilogx(c.fields["I"], c.z / c.h, ".-", label="I of the case")
         ax[2].axvline(ref.I_theta, color="k", ls="--", label=r"$I_\theta$")
@@ -372,26 +406,67 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
         # the layer: cells whose centre lies below h = sum(alpha dy)
         inside = c.z < c.h
         full = c
-        c = InclinedPlaneCase(**{**c.__dict__, "z": c.z[inside], "u": c.u[inside], "p": c.p[inside],
-                                 "fields": {k: v[inside] for k, v in c.fields.items()}})
+        c = InclinedPlaneCase(
+            **{
+                **c.__dict__,
+                "z": c.z[inside],
+                "u": c.u[inside],
+                "p": c.p[inside],
+                "fields": {k: v[inside] for k, v in c.fields.items()},
+            }
+        )
         depth = abs(full.h / full.h_initial - 1)
-        checks.append(Check("layer depth sum(alpha dy)", full.h, full.h_initial, depth, tol["layerDepth"],
-                            unit="m", note=f"alpha in the layer {full.alpha_range[0]:.4g} .. {full.alpha_range[1]:.4g}"))
+        checks.append(
+            Check(
+                "layer depth sum(alpha dy)",
+                full.h,
+                full.h_initial,
+                depth,
+                tol["layerDepth"],
+                unit="m",
+                note=f"alpha in the layer {full.alpha_range[0]:.4g} .. {full.alpha_range[1]:.4g}",
+            )
+        )
 
     uref = ref.u(c.z)
     rms = float(np.sqrt(np.mean(((c.u - uref) / ref.u_surface) ** 2)))
-    checks.append(Check(f"{ref.name} profile RMS", rms, 0.0, rms, tol["profileRms"],
-                        note=f"(u - u_ref)/u_ref(h) over {c.z.size} cells, theta = {c.theta:g} deg, "
-                             f"h = {c.h:g} m, u_ref(h) = {ref.u_surface:.6g} m/s"))
+    checks.append(
+        Check(
+            f"{ref.name} profile RMS",
+            rms,
+            0.0,
+            rms,
+            tol["profileRms"],
+            note=f"(u - u_ref)/u_ref(h) over {c.z.size} cells, theta = {c.theta:g} deg, "
+            f"h = {c.h:g} m, u_ref(h) = {ref.u_surface:.6g} m/s",
+        )
+    )
     top = int(np.argmax(c.z))
-    checks.append(Check("top-cell velocity", float(c.u[top]), float(uref[top]),
-                        abs(c.u[top] / uref[top] - 1), tol["surfaceVelocity"], unit="m/s",
-                        note=f"at z = {c.z[top]:.6g} m (cell centre)"))
+    checks.append(
+        Check(
+            "top-cell velocity",
+            float(c.u[top]),
+            float(uref[top]),
+            abs(c.u[top] / uref[top] - 1),
+            tol["surfaceVelocity"],
+            unit="m/s",
+            note=f"at z = {c.z[top]:.6g} m (cell centre)",
+        )
+    )
 
     log = case / f"log.{_application(case)}"
     t, um = mean_velocity_history(log)
-    checks.append(Check("mean velocity", float(um[-1]), ref.u_mean, abs(um[-1] / ref.u_mean - 1),
-                        tol["meanVelocity"], unit="m/s", note="volAverage(U) of the log's last step"))
+    checks.append(
+        Check(
+            "mean velocity",
+            float(um[-1]),
+            ref.u_mean,
+            abs(um[-1] / ref.u_mean - 1),
+            tol["meanVelocity"],
+            unit="m/s",
+            note="volAverage(U) of the log's last step",
+        )
+    )
 
     cos = math.cos(math.radians(c.theta))
     p_hyd = c.g * cos * (c.h - c.z)
@@ -399,27 +474,60 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
         rho = as_float(c.transport.get("granularMuICoeffs", {}).get("rho", 1.0), "rho")
         p_hyd = rho * p_hyd + (c.rho_air * c.g * cos * (c.H - c.h) if c.multiphase else 0.0)
     prms = float(np.sqrt(np.mean(((c.p - p_hyd) / p_hyd.max()) ** 2)))
-    checks.append(Check("hydrostatic pressure RMS", prms, 0.0, prms, tol["pressureRms"],
-                        note="(p - p_hydrostatic)/p(0)" + (", p_hydrostatic with the air column" if c.multiphase else "")))
+    checks.append(
+        Check(
+            "hydrostatic pressure RMS",
+            prms,
+            0.0,
+            prms,
+            tol["pressureRms"],
+            note="(p - p_hydrostatic)/p(0)" + (", p_hydrostatic with the air column" if c.multiphase else ""),
+        )
+    )
 
     if ref.name == "Bagnold":
         tan = math.tan(math.radians(c.theta))
         if "muI" in c.fields:
             bulk = (c.z > 0.1 * c.h) & (c.z < 0.9 * c.h)
             dev = float(np.median(np.abs(c.fields["muI"][bulk] / tan - 1)))
-            checks.append(Check("stress ratio mu in the bulk", float(np.median(c.fields["muI"][bulk])),
-                                tan, dev, tol["stressRatio"],
-                                note=f"median |mu/tan(theta) - 1| over 0.1h < z < 0.9h; I_theta = {ref.I_theta:.6g}"))
+            checks.append(
+                Check(
+                    "stress ratio mu in the bulk",
+                    float(np.median(c.fields["muI"][bulk])),
+                    tan,
+                    dev,
+                    tol["stressRatio"],
+                    note=f"median |mu/tan(theta) - 1| over 0.1h < z < 0.9h; I_theta = {ref.I_theta:.6g}",
+                )
+            )
 
     n = t.size
     tail = t >= t[-1] - 0.1 * (t[-1] - t[0])
     change = float(np.ptp(um[tail]) / abs(um[-1])) if n > 1 else float("inf")
-    checks.append(Check("steadiness (last 10 % of run)", float(um[-1]), float(um[tail][0]), change,
-                        tol["steadyChange"], unit="m/s", note="relative spread of mean velocity"))
+    checks.append(
+        Check(
+            "steadiness (last 10 % of run)",
+            float(um[-1]),
+            float(um[tail][0]),
+            change,
+            tol["steadyChange"],
+            unit="m/s",
+            note="relative spread of mean velocity",
+        )
+    )
     t_steady = steady_state_time(t, um, tol["steadyBand"])
-    checks.append(Check("time to steady state", t_steady, float(t[-1]), t_steady / float(t[-1]), 0.9,
-                        unit="s", note=f"mean velocity within {tol['steadyBand']:g} of its final value "
-                                       "from then on; error = fraction of the run"))
+    checks.append(
+        Check(
+            "time to steady state",
+            t_steady,
+            float(t[-1]),
+            t_steady / float(t[-1]),
+            0.9,
+            unit="s",
+            note=f"mean velocity within {tol['steadyBand']:g} of its final value "
+            "from then on; error = fraction of the run",
+        )
+    )
     _plot(c, ref, outdir, t, um, t_steady, tol["steadyBand"])
     return checks
 

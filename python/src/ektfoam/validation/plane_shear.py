@@ -31,6 +31,7 @@ The gap is along ``y`` and the flow along ``x``; the wall patches are ``bottomWa
     log                 log.pimpleFoam;
     fields              { I I; mu muI; alpha alphaEKT; pressure pGranular; }  // written-field names
 """
+
 from __future__ import annotations
 
 import math
@@ -116,7 +117,9 @@ def wall_speed(I: float, H: float, d: float, pressure: float, rho_p: float) -> f
     4.0
     """
     if not (I >= 0 and H > 0 and d > 0 and pressure > 0 and rho_p > 0):
-        raise ValueError(f"wall_speed: need I >= 0 and H, d, pressure, rho_p > 0 (got {I}, {H}, {d}, {pressure}, {rho_p})")
+        raise ValueError(
+            f"wall_speed: need I >= 0 and H, d, pressure, rho_p > 0 (got {I}, {H}, {d}, {pressure}, {rho_p})"
+        )
     return I * H * math.sqrt(pressure / rho_p) / d
 
 
@@ -152,12 +155,12 @@ class ShearSetup:
     """The imposed conditions of a plane-shear case, read from its files."""
 
     case: Path
-    model: str                 # transportModel (granularMuI | Newtonian)
-    H: float                   # gap [m]
-    U_w: float                 # relative wall speed along x [m/s]
-    p_kinematic: float         # imposed kinematic pressure (pRefValue) [m2/s2]
-    y_bottom: float = 0.0      # height of the bottom wall [m]
-    d: float = float("nan")    # grain diameter [m]
+    model: str  # transportModel (granularMuI | Newtonian)
+    H: float  # gap [m]
+    U_w: float  # relative wall speed along x [m/s]
+    p_kinematic: float  # imposed kinematic pressure (pRefValue) [m2/s2]
+    y_bottom: float = 0.0  # height of the bottom wall [m]
+    d: float = float("nan")  # grain diameter [m]
     rho_p: float = float("nan")  # grain density [kg/m3]
     rho: float = float("nan")  # bulk density converting p (m2/s2 -> Pa) [kg/m3]
     law: str = ""
@@ -188,8 +191,9 @@ def _coeff(coeffs: Mapping[str, Any], key: str, path: Path) -> float:
     return read.as_float(coeffs[key], f"{path}: granularMuICoeffs.{key}")
 
 
-def read_setup(case: str | os.PathLike[str], spec: Mapping[str, Any] | None = None,
-               time: str | None = None) -> ShearSetup:
+def read_setup(
+    case: str | os.PathLike[str], spec: Mapping[str, Any] | None = None, time: str | None = None
+) -> ShearSetup:
     """The imposed conditions of a finished (or prepared) plane-shear case.
 
     ``U_w`` is read from the velocity boundary values of ``time`` (default: the latest time,
@@ -219,8 +223,7 @@ def read_setup(case: str | os.PathLike[str], spec: Mapping[str, Any] | None = No
     H = float(y_top - y_bot)
     if not H > 0:
         raise ValueError(f"{case}: patch {top!r} (y = {y_top}) must lie above {bottom!r} (y = {y_bot})")
-    setup = ShearSetup(case=case, model=model, H=H, U_w=float(u_top - u_bot), p_kinematic=p_k,
-                       y_bottom=float(y_bot))
+    setup = ShearSetup(case=case, model=model, H=H, U_w=float(u_top - u_bot), p_kinematic=p_k, y_bottom=float(y_bot))
     coeffs = dict(tp.get("granularMuICoeffs", {}))
     if coeffs:
         setup.coeffs = coeffs
@@ -236,8 +239,9 @@ def read_setup(case: str | os.PathLike[str], spec: Mapping[str, Any] | None = No
         if not coeffs:
             raise ValueError(f"{tp_path}: transportModel granularMuI needs a granularMuICoeffs dictionary")
     else:
-        raise ValueError(f"{tp_path}: transportModel {model!r}: the plane-shear validation knows "
-                         "granularMuI and Newtonian")
+        raise ValueError(
+            f"{tp_path}: transportModel {model!r}: the plane-shear validation knows granularMuI and Newtonian"
+        )
     return setup
 
 
@@ -278,12 +282,18 @@ def reference(setup: ShearSetup) -> Reference:
         def mu_jfp(I: np.ndarray) -> np.ndarray:
             return np.asarray(jfp.mu(np.asarray(I, float)), float)
 
-        return Reference(f"JopForterrePouliquen mu_s = {jfp.mu_s:g}, mu_2 = {jfp.mu_2:g}, I_0 = {jfp.I_0:g}",
-                         mu_jfp, None, float(mu_jfp(np.asarray(setup.I))))
+        return Reference(
+            f"JopForterrePouliquen mu_s = {jfp.mu_s:g}, mu_2 = {jfp.mu_2:g}, I_0 = {jfp.I_0:g}",
+            mu_jfp,
+            None,
+            float(mu_jfp(np.asarray(setup.I))),
+        )
     if setup.law not in EKT_LAWS:
-        raise ValueError(f"{setup.case}/constant/transportProperties: law {setup.law!r} has no "
-                         f"plane-shear reference here; supported: {', '.join(EKT_LAWS)}, "
-                         "JopForterrePouliquen")
+        raise ValueError(
+            f"{setup.case}/constant/transportProperties: law {setup.law!r} has no "
+            f"plane-shear reference here; supported: {', '.join(EKT_LAWS)}, "
+            "JopForterrePouliquen"
+        )
     from ..model import EKT
 
     path = f"{setup.case}/constant/transportProperties"
@@ -297,8 +307,7 @@ def reference(setup: ShearSetup) -> Reference:
     def alpha(I: np.ndarray) -> np.ndarray:
         return np.asarray(model.volume_fraction(np.asarray(I, float)), float)
 
-    return Reference(f"EKT e_n = {e_n:g}, mu_p = {mu_p:g}", mu, alpha,
-                     float(mu(np.asarray(setup.I))))
+    return Reference(f"EKT e_n = {e_n:g}, mu_p = {mu_p:g}", mu, alpha, float(mu(np.asarray(setup.I))))
 
 
 @dataclass
@@ -306,12 +315,12 @@ class ShearResult:
     """The solution of a finished case at its latest time."""
 
     time: str
-    y: np.ndarray              # cell-centre heights [m]
-    ux: np.ndarray             # cell velocity along x [m/s]
-    p: np.ndarray              # kinematic pressure [m2/s2]
-    tau_top: float             # |wall shear stress| x, top wall, kinematic [m2/s2]
+    y: np.ndarray  # cell-centre heights [m]
+    ux: np.ndarray  # cell velocity along x [m/s]
+    p: np.ndarray  # kinematic pressure [m2/s2]
+    tau_top: float  # |wall shear stress| x, top wall, kinematic [m2/s2]
     tau_bottom: float
-    fields: dict[str, np.ndarray]   # written model fields found (I, mu, alpha)
+    fields: dict[str, np.ndarray]  # written model fields found (I, mu, alpha)
     missing: list[str]
     log: read.LogSummary | None
     end_time: float
@@ -344,11 +353,19 @@ def read_result(case: str | os.PathLike[str], spec: Mapping[str, Any] | None = N
     logfile = case / str(spec["log"])
     log = read.read_log(logfile) if logfile.is_file() else None
     cd = read.dictionary(case / "system" / "controlDict")
-    return ShearResult(time=time, y=C[1][order], ux=U[0][order], p=p[order],
-                       tau_top=tau["topPatch"], tau_bottom=tau["bottomPatch"],
-                       fields=fields, missing=missing, log=log,
-                       end_time=read.as_float(cd.get("endTime", float("nan")), "controlDict.endTime"),
-                       deltaT=read.as_float(cd.get("deltaT", float("nan")), "controlDict.deltaT"))
+    return ShearResult(
+        time=time,
+        y=C[1][order],
+        ux=U[0][order],
+        p=p[order],
+        tau_top=tau["topPatch"],
+        tau_bottom=tau["bottomPatch"],
+        fields=fields,
+        missing=missing,
+        log=log,
+        end_time=read.as_float(cd.get("endTime", float("nan")), "controlDict.endTime"),
+        deltaT=read.as_float(cd.get("deltaT", float("nan")), "controlDict.deltaT"),
+    )
 
 
 # --------------------------------------------------------------------------- comparison
@@ -371,8 +388,9 @@ def log_slope(ref: Reference, I: float, h: float = 1e-4) -> float:
     return float((math.log(hi) - math.log(lo)) / (2 * h))
 
 
-def relaxation_rate(y: np.ndarray, y_bottom: float, H: float, n: float, nu_eff: float,
-                    deltaT: float) -> tuple[float, float]:
+def relaxation_rate(
+    y: np.ndarray, y_bottom: float, H: float, n: float, nu_eff: float, deltaT: float
+) -> tuple[float, float]:
     r"""Decay rate [1/s] of the slowest perturbation of simple shear: (continuum, this scheme).
 
     Linearised about simple shear, a velocity perturbation changes the stress by
@@ -394,27 +412,26 @@ def relaxation_rate(y: np.ndarray, y_bottom: float, H: float, n: float, nu_eff: 
     yb, yt = y_bottom, y_bottom + H
     faces = np.concatenate([[yb], 0.5 * (y[1:] + y[:-1]), [yt]])
     vol = np.diff(faces)
-    w = (faces[1:-1] - y[:-1]) / (y[1:] - y[:-1])      # weight of the upper cell at inner faces
-    F = np.zeros((N + 1, N))                           # face values (walls: perturbation 0)
-    S = np.zeros((N + 1, N))                           # face-normal gradients d/dy
+    w = (faces[1:-1] - y[:-1]) / (y[1:] - y[:-1])  # weight of the upper cell at inner faces
+    F = np.zeros((N + 1, N))  # face values (walls: perturbation 0)
+    S = np.zeros((N + 1, N))  # face-normal gradients d/dy
     for f in range(1, N):
         F[f, f - 1], F[f, f] = 1 - w[f - 1], w[f - 1]
         S[f, f - 1], S[f, f] = -1 / (y[f] - y[f - 1]), 1 / (y[f] - y[f - 1])
     S[0, 0] = 1 / (y[0] - yb)
     S[N, N - 1] = -1 / (yt - y[-1])
-    G = (F[1:] - F[:-1]) / vol[:, None]                # Gauss-linear cell gradient
-    Nf = np.zeros((N + 1, N))                          # face perturbation of gammaDot
+    G = (F[1:] - F[:-1]) / vol[:, None]  # Gauss-linear cell gradient
+    Nf = np.zeros((N + 1, N))  # face perturbation of gammaDot
     Nf[1:N] = F[1:N] @ G
     Nf[0], Nf[N] = S[0], S[N]
-    D = (np.eye(N + 1)[1:] - np.eye(N + 1)[:-1]) / vol[:, None]   # face fluxes -> cells
+    D = (np.eye(N + 1)[1:] - np.eye(N + 1)[:-1]) / vol[:, None]  # face fluxes -> cells
     A = np.eye(N) - deltaT * nu_eff * (D @ S)
     B = np.eye(N) + deltaT * nu_eff * (n - 1) * (D @ Nf)
     radius = float(np.max(np.abs(np.linalg.eigvals(np.linalg.solve(A, B)))))
-    return n * nu_eff * math.pi ** 2 / H ** 2, -math.log(radius) / deltaT
+    return n * nu_eff * math.pi**2 / H**2, -math.log(radius) / deltaT
 
 
-def measured_rate(log: read.LogSummary, field: str = "Ux", decades: float = 2.0,
-                  min_points: int = 20) -> float:
+def measured_rate(log: read.LogSummary, field: str = "Ux", decades: float = 2.0, min_points: int = 20) -> float:
     """Exponential decay rate [1/s] of the last ``decades`` of the residual history (NaN without).
 
     The window is the end of the monotone tail (after the last residual above 1e-4), from
@@ -428,7 +445,7 @@ def measured_rate(log: read.LogSummary, field: str = "Ux", decades: float = 2.0,
     t = log.times[: r.size]
     above = np.nonzero(r >= 1e-4)[0]
     start = above[-1] + 1 if above.size else 0
-    m = (np.arange(r.size) >= start) & (r <= r[-1] * 10 ** decades) & (r > 0)
+    m = (np.arange(r.size) >= start) & (r <= r[-1] * 10**decades) & (r > 0)
     if m.sum() < min_points or np.log10(r[m].max() / r[m].min()) < 0.75 * decades:
         return float("nan")
     return float(-np.polyfit(t[m], np.log(r[m]), 1)[0])
@@ -459,17 +476,26 @@ def regularisation_note(setup: ShearSetup, mu: float) -> str:
     except (KeyError, ValueError):
         return ""
     if abs(factor - 1) > 1e-12:
-        return (f"; WARNING: regularisation {kind} scales nu_eff = {nu:.4g} m2/s by {factor:.6g} "
-                "at this shear rate")
+        return f"; WARNING: regularisation {kind} scales nu_eff = {nu:.4g} m2/s by {factor:.6g} at this shear rate"
     return ""
 
 
-def compare(setup: ShearSetup, result: ShearResult, ref: Reference,
-            spec: Mapping[str, Any] | None = None) -> list[Check]:
+def compare(
+    setup: ShearSetup, result: ShearResult, ref: Reference, spec: Mapping[str, Any] | None = None
+) -> list[Check]:
     """The validation checks of one finished plane-shear run."""
     spec = {**DEFAULTS, **(spec or {})}
-    tol = {k: float(spec[k]) for k in ("muTolerance", "profileTolerance", "IFieldTolerance",
-                                       "alphaTolerance", "pressureTolerance", "residualTolerance")}
+    tol = {
+        k: float(spec[k])
+        for k in (
+            "muTolerance",
+            "profileTolerance",
+            "IFieldTolerance",
+            "alphaTolerance",
+            "pressureTolerance",
+            "residualTolerance",
+        )
+    }
     checks: list[Check] = []
     I0, mu0 = setup.I, ref.mu_at_setup
     at = f"at I = {I0:.4g}" if math.isfinite(I0) else f"at U_w/H = {setup.shear_rate:.4g} 1/s"
@@ -478,69 +504,145 @@ def compare(setup: ShearSetup, result: ShearResult, ref: Reference,
         note += regularisation_note(setup, mu0)
     for label, tau in (("top", result.tau_top), ("bottom", result.tau_bottom)):
         mu_sim = tau / setup.p_kinematic
-        checks.append(Check(f"tau_w/P {label} wall", mu_sim, mu0, _rel(mu_sim, mu0), tol["muTolerance"],
-                            note=note if label == "top" else ""))
-    checks.append(Check("velocity profile RMS dev / U_w", profile_deviation(setup, result), 0.0,
-                        profile_deviation(setup, result), tol["profileTolerance"],
-                        note=f"linear profile U_w y/H, U_w = {setup.U_w:.6g} m/s, H = {setup.H:.6g} m, "
-                             f"{result.y.size} cells"))
-    checks.append(Check("pressure p/rho (max dev)", float(np.mean(result.p)), setup.p_kinematic,
-                        _rel(result.p, setup.p_kinematic), tol["pressureTolerance"], unit="m2/s2",
-                        note=f"imposed P = {setup.pressure:.6g} Pa (pRefValue x rho)"
-                        if math.isfinite(setup.rho) else "imposed by pRefValue"))
+        checks.append(
+            Check(
+                f"tau_w/P {label} wall",
+                mu_sim,
+                mu0,
+                _rel(mu_sim, mu0),
+                tol["muTolerance"],
+                note=note if label == "top" else "",
+            )
+        )
+    checks.append(
+        Check(
+            "velocity profile RMS dev / U_w",
+            profile_deviation(setup, result),
+            0.0,
+            profile_deviation(setup, result),
+            tol["profileTolerance"],
+            note=f"linear profile U_w y/H, U_w = {setup.U_w:.6g} m/s, H = {setup.H:.6g} m, {result.y.size} cells",
+        )
+    )
+    checks.append(
+        Check(
+            "pressure p/rho (max dev)",
+            float(np.mean(result.p)),
+            setup.p_kinematic,
+            _rel(result.p, setup.p_kinematic),
+            tol["pressureTolerance"],
+            unit="m2/s2",
+            note=f"imposed P = {setup.pressure:.6g} Pa (pRefValue x rho)"
+            if math.isfinite(setup.rho)
+            else "imposed by pRefValue",
+        )
+    )
     if setup.model == "granularMuI":
         names = {**DEFAULT_FIELDS, **dict(spec.get("fields", {}))}
 
         def field_check(key: str, label: str, value: float, t: float, how: str) -> None:
             if key in result.fields:
                 f = result.fields[key]
-                checks.append(Check(label, float(np.mean(f)), value, _rel(f, value), t,
-                                    note=how))
+                checks.append(Check(label, float(np.mean(f)), value, _rel(f, value), t, note=how))
             else:
-                checks.append(Check(label, float("nan"), value, float("inf"), t,
-                                    note=f"field {names[key]!r} not written "
-                                         f"at {result.time}: add it to granularMuICoeffs.writeFields"))
-        field_check("I", "I field (max dev)", I0, tol["IFieldTolerance"],
-                    "the model's I vs (U_w/H) d / sqrt(P/rho_p)")
+                checks.append(
+                    Check(
+                        label,
+                        float("nan"),
+                        value,
+                        float("inf"),
+                        t,
+                        note=f"field {names[key]!r} not written "
+                        f"at {result.time}: add it to granularMuICoeffs.writeFields",
+                    )
+                )
+
+        field_check("I", "I field (max dev)", I0, tol["IFieldTolerance"], "the model's I vs (U_w/H) d / sqrt(P/rho_p)")
         field_check("mu", "mu field (max err)", mu0, tol["muTolerance"], "the model's mu vs reference")
-        field_check("pressure", "pGranular field (max dev)", setup.pressure, tol["pressureTolerance"],
-                    "the model's pressure in Pa vs rho x pRefValue")
+        field_check(
+            "pressure",
+            "pGranular field (max dev)",
+            setup.pressure,
+            tol["pressureTolerance"],
+            "the model's pressure in Pa vs rho x pRefValue",
+        )
         if ref.alpha is not None:
-            field_check("alpha", "alpha field vs nu(I) (max err)", float(ref.alpha(np.asarray(I0))),
-                        tol["alphaTolerance"], "the model's volume fraction vs EKT nu(I)")
+            field_check(
+                "alpha",
+                "alpha field vs nu(I) (max err)",
+                float(ref.alpha(np.asarray(I0))),
+                tol["alphaTolerance"],
+                "the model's volume fraction vs EKT nu(I)",
+            )
     log = result.log
     if log is None:
-        checks.append(Check("Ux final initial residual", float("nan"), 0.0, float("inf"),
-                            tol["residualTolerance"], note=f"no solver log {spec['log']!r} in the case"))
+        checks.append(
+            Check(
+                "Ux final initial residual",
+                float("nan"),
+                0.0,
+                float("inf"),
+                tol["residualTolerance"],
+                note=f"no solver log {spec['log']!r} in the case",
+            )
+        )
     else:
         r = log.final_residuals.get("Ux", float("nan"))
         nu_eff = (ref.mu_at_setup * setup.p_kinematic / setup.shear_rate) if setup.shear_rate else float("nan")
-        tv = setup.H ** 2 / nu_eff if nu_eff > 0 else float("nan")
-        stopped = "stopped at endTime" if log.last_time >= result.end_time * (1 - 1e-9) \
-            else "steady-state condition met"
-        checks.append(Check("Ux final initial residual", r, 0.0, r if math.isfinite(r) else float("inf"),
-                            tol["residualTolerance"],
-                            note=f"t = {log.last_time:g} s = {log.last_time / tv:.3g} viscous times "
-                                 f"H^2/nu_eff ({stopped}); {log.path.name}"))
+        tv = setup.H**2 / nu_eff if nu_eff > 0 else float("nan")
+        stopped = (
+            "stopped at endTime" if log.last_time >= result.end_time * (1 - 1e-9) else "steady-state condition met"
+        )
+        checks.append(
+            Check(
+                "Ux final initial residual",
+                r,
+                0.0,
+                r if math.isfinite(r) else float("inf"),
+                tol["residualTolerance"],
+                note=f"t = {log.last_time:g} s = {log.last_time / tv:.3g} viscous times "
+                f"H^2/nu_eff ({stopped}); {log.path.name}",
+            )
+        )
         rate = measured_rate(log)
         if math.isfinite(rate) and math.isfinite(result.deltaT) and nu_eff > 0:
             n = log_slope(ref, I0) if math.isfinite(I0) else 1.0
-            physical, scheme = relaxation_rate(result.y, setup.y_bottom, setup.H, n, nu_eff,
-                                               result.deltaT)
-            checks.append(Check("approach rate to steady state", rate, scheme, _rel(rate, scheme),
-                                float(spec["rateTolerance"]), unit="1/s",
-                                note=f"decay of the Ux residual vs the slowest mode of the linearised, "
-                                     f"discretised simple shear (n = dln mu/dln I = {n:.4g}, viscosity "
-                                     f"lagged one step, deltaT = {result.deltaT:g} s); continuum "
-                                     f"pi^2 n nu_eff/H^2 = {physical:.4g} 1/s"))
-        checks.append(Check("solver run completed", float(log.ended), 1.0, 0.0 if log.ended else 1.0, 0.0,
-                            note="'End' in the log, no FOAM FATAL"))
+            physical, scheme = relaxation_rate(result.y, setup.y_bottom, setup.H, n, nu_eff, result.deltaT)
+            checks.append(
+                Check(
+                    "approach rate to steady state",
+                    rate,
+                    scheme,
+                    _rel(rate, scheme),
+                    float(spec["rateTolerance"]),
+                    unit="1/s",
+                    note=f"decay of the Ux residual vs the slowest mode of the linearised, "
+                    f"discretised simple shear (n = dln mu/dln I = {n:.4g}, viscosity "
+                    f"lagged one step, deltaT = {result.deltaT:g} s); continuum "
+                    f"pi^2 n nu_eff/H^2 = {physical:.4g} 1/s",
+                )
+            )
+        checks.append(
+            Check(
+                "solver run completed",
+                float(log.ended),
+                1.0,
+                0.0 if log.ended else 1.0,
+                0.0,
+                note="'End' in the log, no FOAM FATAL",
+            )
+        )
     return checks
 
 
 # --------------------------------------------------------------------------- plot
-def plot(setup: ShearSetup, result: ShearResult, ref: Reference, path: str | os.PathLike[str],
-         checks: list[Check] | None = None) -> Path:
+def plot(
+    setup: ShearSetup,
+    result: ShearResult,
+    ref: Reference,
+    path: str | os.PathLike[str],
+    checks: list[Check] | None = None,
+) -> Path:
     """PNG: profile and its deviation from linear, convergence history, tau_w/P on mu(I), alpha on nu(I)."""
     import matplotlib
 
@@ -569,8 +671,9 @@ def plot(setup: ShearSetup, result: ShearResult, ref: Reference, path: str | os.
         if rate is not None and r is not None and r.size:
             t = result.log.times[: r.size]
             tt = np.linspace(t[-1] - math.log(1e5) / rate, t[-1], 2)
-            ax[2].semilogy(tt, r[-1] * np.exp(-rate * (tt - t[-1])), "k--", lw=1,
-                           label=f"linearised scheme, {rate:.4g} 1/s")
+            ax[2].semilogy(
+                tt, r[-1] * np.exp(-rate * (tt - t[-1])), "k--", lw=1, label=f"linearised scheme, {rate:.4g} 1/s"
+            )
         ax[2].set(xlabel="t [s]", title=f"convergence ({result.log.path.name})")
         ax[2].legend(fontsize=8)
     else:
@@ -592,20 +695,25 @@ def plot(setup: ShearSetup, result: ShearResult, ref: Reference, path: str | os.
         else:
             ax[4].set_axis_off()
     else:
-        ax[3].bar(["top", "bottom", "reference"],
-                  [result.tau_top / setup.p_kinematic, result.tau_bottom / setup.p_kinematic, ref.mu_at_setup])
+        ax[3].bar(
+            ["top", "bottom", "reference"],
+            [result.tau_top / setup.p_kinematic, result.tau_bottom / setup.p_kinematic, ref.mu_at_setup],
+        )
         ax[3].set(ylabel=r"$\tau_w/P$", title=ref.name)
         ax[4].set_axis_off()
     ax[3].legend(fontsize=8)
     ax[5].set_axis_off()
     if checks:
-        lines = [f"{'PASS' if c.passed else 'FAIL'}  {c.quantity}: {c.error:.2e} (tol {c.tolerance:g})"
-                 for c in checks]
-        ax[5].text(0.0, 1.0, "\n".join(lines), va="top", ha="left", family="monospace", fontsize=7.5,
-                   transform=ax[5].transAxes)
+        lines = [f"{'PASS' if c.passed else 'FAIL'}  {c.quantity}: {c.error:.2e} (tol {c.tolerance:g})" for c in checks]
+        ax[5].text(
+            0.0, 1.0, "\n".join(lines), va="top", ha="left", family="monospace", fontsize=7.5, transform=ax[5].transAxes
+        )
         ax[5].set_title("checks (error, tolerance)")
-    fig.suptitle(f"planeShear {setup.case.resolve().name}: U_w = {setup.U_w:.4g} m/s, H = {setup.H:g} m, "
-                 f"P = {setup.pressure:.4g} Pa, I = {I0:.4g}", fontsize=10)
+    fig.suptitle(
+        f"planeShear {setup.case.resolve().name}: U_w = {setup.U_w:.4g} m/s, H = {setup.H:g} m, "
+        f"P = {setup.pressure:.4g} Pa, I = {I0:.4g}",
+        fontsize=10,
+    )
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path

@@ -1,4 +1,5 @@
 """The validation result: one row per checked quantity, printed as a table."""
+
 from __future__ import annotations
 
 import math

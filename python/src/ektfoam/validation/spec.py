@@ -1,4 +1,5 @@
 """Read a case's validation spec, ``system/ektValidation`` (an OpenFOAM dictionary)."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -27,9 +28,7 @@ def read_spec(case: str | Path) -> dict[str, Any]:
     case = Path(case)
     path = case / "system" / "ektValidation"
     if not path.is_file():
-        raise FileNotFoundError(
-            f"{path}: no validation spec (a dictionary with 'kind' one of {sorted(KINDS)})"
-        )
+        raise FileNotFoundError(f"{path}: no validation spec (a dictionary with 'kind' one of {sorted(KINDS)})")
     spec = dict(FoamFile(path).as_dict())
     spec.pop("FoamFile", None)
     kind = spec.get("kind")

@@ -48,6 +48,7 @@ Command line (``ektfoam wellposedness-experiment``):
     through the tutorial's Allrun; figures, a JSON summary and a table into
     ``OUTPUT/figures``.
 """
+
 from __future__ import annotations
 
 from .analysis import GrowthFit, History, Mode, analyse_case, cell_grid, dominant_mode, growth_rate, read_history

@@ -1,6 +1,7 @@
 """The well-posedness experiment's analysis: the perturbation history of a finished run, its
 growth rate (fit over the steepest window) and its dominant mode.
 """
+
 from __future__ import annotations
 
 import json
@@ -23,13 +24,14 @@ __all__ = ["History", "read_history", "GrowthFit", "growth_rate", "cell_grid", "
 # Reading and analysing a run
 # --------------------------------------------------------------------------------------
 
+
 @dataclass
 class History:
     """The perturbation of a run, every time step (function object ``perturbation``)."""
 
-    t: np.ndarray           #: [s]
-    v_rms: np.ndarray       #: sqrt(<v^2>) / u_surface
-    u_mean: np.ndarray      #: <u> / (0.6 u_surface) (1 for the exact Bagnold layer)
+    t: np.ndarray  #: [s]
+    v_rms: np.ndarray  #: sqrt(<v^2>) / u_surface
+    u_mean: np.ndarray  #: <u> / (0.6 u_surface) (1 for the exact Bagnold layer)
 
 
 def read_history(case: str | os.PathLike[str], u_surface: float) -> History:
@@ -46,17 +48,16 @@ def read_history(case: str | os.PathLike[str], u_surface: float) -> History:
     if not rows:
         raise ValueError(f"{path}: empty")
     a = np.asarray(rows)
-    return History(t=a[:, 0], v_rms=np.sqrt(np.clip(a[:, 1], 0, None)) / u_surface,
-                   u_mean=a[:, 2] / (0.6 * u_surface))
+    return History(t=a[:, 0], v_rms=np.sqrt(np.clip(a[:, 1], 0, None)) / u_surface, u_mean=a[:, 2] / (0.6 * u_surface))
 
 
 class GrowthFit(NamedTuple):
     """An exponential fit ``a ~ exp(rate t)`` over ``[t_start, t_end]``."""
 
-    rate: float             #: [1/s]
-    residual: float         #: RMS residual of ln a (small: a clean exponential)
-    t_start: float          #: [s]
-    t_end: float            #: [s]
+    rate: float  #: [1/s]
+    residual: float  #: RMS residual of ln a (small: a clean exponential)
+    t_start: float  #: [s]
+    t_end: float  #: [s]
 
 
 def _fit(t: np.ndarray, la: np.ndarray) -> tuple[float, float]:
@@ -65,8 +66,7 @@ def _fit(t: np.ndarray, la: np.ndarray) -> tuple[float, float]:
     return float(coef[0]), float(np.sqrt(np.mean(res * res)))
 
 
-def growth_rate(t: np.ndarray, a: np.ndarray, *, window: float = 0.2,
-                mode: str = "last") -> GrowthFit:
+def growth_rate(t: np.ndarray, a: np.ndarray, *, window: float = 0.2, mode: str = "last") -> GrowthFit:
     """Exponential rate of ``a(t)``: least-squares slope of ``ln a`` over a window of time.
 
     Parameters
@@ -107,8 +107,7 @@ def growth_rate(t: np.ndarray, a: np.ndarray, *, window: float = 0.2,
     return best
 
 
-def cell_grid(values: np.ndarray, x: np.ndarray, y: np.ndarray, nx: int, ny: int,
-              dx: float, dy: float) -> np.ndarray:
+def cell_grid(values: np.ndarray, x: np.ndarray, y: np.ndarray, nx: int, ny: int, dx: float, dy: float) -> np.ndarray:
     """Cell values of the uniform mesh as an array ``[j, i]`` (row j from the bed, i along x)."""
     i = np.clip(np.floor(np.asarray(x) / dx).astype(int), 0, nx - 1)
     j = np.clip(np.floor(np.asarray(y) / dy).astype(int), 0, ny - 1)
@@ -123,11 +122,11 @@ def cell_grid(values: np.ndarray, x: np.ndarray, y: np.ndarray, nx: int, ny: int
 class Mode:
     """The dominant along-slope Fourier mode of a field on the grid."""
 
-    p: int                  #: along-slope index, k_x = 2 pi p / L
-    kx: float               #: [1/m]
-    ky: float               #: [1/m], from the phase of the mode across the layer
-    s: float                #: sin(2 phi), phi = atan2(ky, kx)
-    y_centre: float         #: amplitude-weighted height of the mode [m]
+    p: int  #: along-slope index, k_x = 2 pi p / L
+    kx: float  #: [1/m]
+    ky: float  #: [1/m], from the phase of the mode across the layer
+    s: float  #: sin(2 phi), phi = atan2(ky, kx)
+    y_centre: float  #: amplitude-weighted height of the mode [m]
     energy_fraction: float  #: share of the field's x-varying energy in this p
 
     @property
@@ -148,7 +147,7 @@ def dominant_mode(v: np.ndarray, length: float, dy: float) -> Mode:
     peak energy.
     """
     v = np.asarray(v, float)
-    ny, nx = v.shape
+    ny, _nx = v.shape
     F = np.fft.rfft(v, axis=1)
     P = np.sum(np.abs(F) ** 2, axis=0)
     P[0] = 0.0
@@ -167,13 +166,14 @@ def dominant_mode(v: np.ndarray, length: float, dy: float) -> Mode:
         hi += 1
     kx = 2.0 * math.pi * p / length
     if hi - lo >= 2:
-        ph = np.unwrap(np.angle(a[lo:hi + 1]))
-        ky = float(np.polyfit(y[lo:hi + 1], ph, 1, w=np.sqrt(w[lo:hi + 1]))[0])
+        ph = np.unwrap(np.angle(a[lo : hi + 1]))
+        ky = float(np.polyfit(y[lo : hi + 1], ph, 1, w=np.sqrt(w[lo : hi + 1]))[0])
     else:
         ky = 0.0
     s = 2.0 * kx * ky / (kx * kx + ky * ky)
-    return Mode(p=p, kx=kx, ky=ky, s=float(s), y_centre=float(np.sum(w * y) / np.sum(w)),
-                energy_fraction=float(P[p] / total))
+    return Mode(
+        p=p, kx=kx, ky=ky, s=float(s), y_centre=float(np.sum(w * y) / np.sum(w)), energy_fraction=float(P[p] / total)
+    )
 
 
 def _finite_fields(case: Path) -> bool:
@@ -183,9 +183,8 @@ def _finite_fields(case: Path) -> bool:
     from ektfoam.cases.read import vector_field
 
     for tdir in FoamCase(case):
-        if (case / tdir.name / "U").is_file():
-            if not np.all(np.isfinite(vector_field(case, tdir.name, "U"))):
-                return False
+        if (case / tdir.name / "U").is_file() and not np.all(np.isfinite(vector_field(case, tdir.name, "U"))):
+            return False
     return True
 
 
@@ -195,8 +194,9 @@ def analyse_case(case: str | os.PathLike[str], *, plot: bool = True) -> dict[str
     The summary has the base state (``I_theta``, ``C``, the largest short-wave growth factor
     ``lambda_max`` and its ``s_max``), the measured growth rate of RMS(v) (the steepest
     window of 10 % of the run: :func:`growth_rate` ``mode='max'``; ``late_rate`` is the last
-    window, and ``saturated`` flags a growth that slowed down by the end), the dominant mode of ``v`` at the last write (:func:`dominant_mode`) with the
-    continuum (frozen-coefficient) growth rate of that mode, ``nu(y_centre) k^2 lambda(s)``,
+    window, and ``saturated`` flags a growth that slowed down by the end), the dominant mode
+    of ``v`` at the last write (:func:`dominant_mode`) with the continuum (frozen-coefficient)
+    growth rate of that mode, ``nu(y_centre) k^2 lambda(s)``,
     whether the run stopped on the amplitude threshold, and whether all fields are finite.
     Also writes ``history.csv``, ``fields.npz`` (``u``, ``v`` on the grid at the last write)
     and ``perturbation.png`` there.
@@ -221,7 +221,7 @@ def analyse_case(case: str | os.PathLike[str], *, plot: bool = True) -> dict[str
     v_grid = cell_grid(U[1], c[0], c[1], exp.nx, exp.ny, exp.dx, exp.dy)
     u_grid = cell_grid(U[0], c[0], c[1], exp.nx, exp.ny, exp.dx, exp.dy)
     mode = dominant_mode(v_grid, exp.length, exp.dy)
-    mode_rate = float(st.viscosity(mode.y_centre)) * mode.k ** 2 * growth_factor(st.mu, st.n, mode.s)
+    mode_rate = float(st.viscosity(mode.y_centre)) * mode.k**2 * growth_factor(st.mu, st.n, mode.s)
     kd, s_est, c_est = second_order_estimate(st.mu, st.n)
     cpu = float("nan")
     for log in sorted(case.glob("log.*Foam")):
@@ -229,40 +229,66 @@ def analyse_case(case: str | os.PathLike[str], *, plot: bool = True) -> dict[str
             if line.startswith("ExecutionTime"):
                 cpu = float(line.split("=")[1].split()[0])
     summary = {
-        "case": str(case.resolve()), "ny": exp.ny, "nx": exp.nx, "length": exp.length, "lowIRegularisation": mat.low_I,
-        "theta": exp.theta, "I_theta": st.I, "mu": st.mu, "n": st.n, "C": st.C,
-        "ill_posed": bool(st.C > 0), "u_surface": st.u_surface, "nu_bed": st.nu_bed,
-        "lambda_max": lam, "s_max": s, "deltaT": dt,
-        "measured_rate": rate, "fit_residual": resid, "fit_window": [fit.t_start, fit.t_end],
+        "case": str(case.resolve()),
+        "ny": exp.ny,
+        "nx": exp.nx,
+        "length": exp.length,
+        "lowIRegularisation": mat.low_I,
+        "theta": exp.theta,
+        "I_theta": st.I,
+        "mu": st.mu,
+        "n": st.n,
+        "C": st.C,
+        "ill_posed": bool(st.C > 0),
+        "u_surface": st.u_surface,
+        "nu_bed": st.nu_bed,
+        "lambda_max": lam,
+        "s_max": s,
+        "deltaT": dt,
+        "measured_rate": rate,
+        "fit_residual": resid,
+        "fit_window": [fit.t_start, fit.t_end],
         "late_rate": late.rate,
         "saturated": bool(rate > 0 and late.rate < 0.8 * rate),
-        "t_end": float(hist.t[-1]), "v_rms_start": float(hist.v_rms[0]),
-        "v_rms_end": float(hist.v_rms[-1]), "v_rms_min": float(np.min(hist.v_rms)),
+        "t_end": float(hist.t[-1]),
+        "v_rms_start": float(hist.v_rms[0]),
+        "v_rms_end": float(hist.v_rms[-1]),
+        "v_rms_min": float(np.min(hist.v_rms)),
         "stopped_large": bool(hist.v_rms[-1] >= exp.stop_amplitude),
         "u_mean_drift": float(np.max(np.abs(hist.u_mean - hist.u_mean[0]))),
         "finite": bool(np.all(np.isfinite(hist.v_rms)) and _finite_fields(case)),
         "steps": int(hist.t.size),
         "cpu_time": cpu,
         "last_time": last,
-        "mode": {"p": mode.p, "kx": mode.kx, "ky": mode.ky, "s": mode.s,
-                 "y_centre_over_h": mode.y_centre / exp.h,
-                 "wavelength_cells": mode.wavelength_cells(exp.dy),
-                 "wavelength_over_h": 2 * math.pi / mode.k / exp.h,
-                 "energy_fraction": mode.energy_fraction,
-                 "frozen_coefficient_rate": mode_rate},
+        "mode": {
+            "p": mode.p,
+            "kx": mode.kx,
+            "ky": mode.ky,
+            "s": mode.s,
+            "y_centre_over_h": mode.y_centre / exp.h,
+            "wavelength_cells": mode.wavelength_cells(exp.dy),
+            "wavelength_over_h": 2 * math.pi / mode.k / exp.h,
+            "energy_fraction": mode.energy_fraction,
+            "frozen_coefficient_rate": mode_rate,
+        },
         "second_order_estimate": {
             "cells_per_wavelength": 2 * math.pi / kd if math.isfinite(kd) else None,
             "s": s_est if math.isfinite(s_est) else None,
-            "rate_mid_depth": (c_est * float(st.viscosity(0.5 * exp.h)) / exp.dy ** 2
-                               if math.isfinite(c_est) else None)},
+            "rate_mid_depth": (c_est * float(st.viscosity(0.5 * exp.h)) / exp.dy**2 if math.isfinite(c_est) else None),
+        },
     }
     out = case / "wellPosedness"
     out.mkdir(exist_ok=True)
     _write_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
-    np.savez_compressed(out / "fields.npz", v=v_grid, u=u_grid, dx=exp.dx, dy=exp.dy, h=exp.h,
-                        u_surface=st.u_surface, time=float(last))
-    _write_atomic(out / "history.csv", "t,v_rms,u_mean\n" + "\n".join(
-        f"{a:.12g},{b:.12g},{c:.12g}" for a, b, c in zip(hist.t, hist.v_rms, hist.u_mean)) + "\n")
+    np.savez_compressed(
+        out / "fields.npz", v=v_grid, u=u_grid, dx=exp.dx, dy=exp.dy, h=exp.h, u_surface=st.u_surface, time=float(last)
+    )
+    _write_atomic(
+        out / "history.csv",
+        "t,v_rms,u_mean\n"
+        + "\n".join(f"{a:.12g},{b:.12g},{c:.12g}" for a, b, c in zip(hist.t, hist.v_rms, hist.u_mean))
+        + "\n",
+    )
     if plot:
         fig, ax = _figure()
         ax.semilogy(hist.t * 1e3, hist.v_rms, "k-")
@@ -271,4 +297,3 @@ def analyse_case(case: str | os.PathLike[str], *, plot: bool = True) -> dict[str
         ax.set_title(f"{exp.ny} cells across, {mat.label}: rate {rate:.4g} 1/s", fontsize=9)
         _save(fig, out / "perturbation.png")
     return summary
-

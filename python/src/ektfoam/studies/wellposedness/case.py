@@ -3,6 +3,7 @@ written before a run (``constant/derived``, the perturbed ``0/U`` and ``0/p_rgh`
 
 Read by ``ektfoam wellposedness-experiment setup|perturb CASE`` from the tutorial's Allrun.
 """
+
 from __future__ import annotations
 
 import math
@@ -16,7 +17,21 @@ import numpy as np
 from ektfoam.studies import TUTORIALS
 from ektfoam.wellposedness import short_wave_growth
 
-__all__ = ["TUTORIAL", "LOW_I_KEY", "BARKER_GRAY", "Experiment", "read_experiment", "Material", "read_material", "BaseState", "base_state", "stream_function_perturbation", "grid_noise", "setup_case", "perturb_case"]
+__all__ = [
+    "TUTORIAL",
+    "LOW_I_KEY",
+    "BARKER_GRAY",
+    "Experiment",
+    "read_experiment",
+    "Material",
+    "read_material",
+    "BaseState",
+    "base_state",
+    "stream_function_perturbation",
+    "grid_noise",
+    "setup_case",
+    "perturb_case",
+]
 
 #: the tutorial this module drives
 TUTORIAL = TUTORIALS / "wellPosedness"
@@ -30,6 +45,7 @@ BARKER_GRAY = "BarkerGray"
 # --------------------------------------------------------------------------------------
 # The case: parameters, material, base state
 # --------------------------------------------------------------------------------------
+
 
 def _entry(d: dict[str, Any], key: str, path: Path, kind: type = float) -> Any:
     from ektfoam.cases.read import as_float
@@ -53,20 +69,20 @@ def _entry(d: dict[str, Any], key: str, path: Path, kind: type = float) -> Any:
 class Experiment:
     """The knobs of ``constant/experiment`` (units in brackets)."""
 
-    theta: float            #: inclination [deg]
-    g: float                #: gravity [m/s2]
-    h: float                #: layer depth [m]
-    ny: int                 #: cells across the depth
-    length_ratio: float     #: domain length / h
-    aspect_ratio: float     #: cell length along the slope / cell height (dx/dy)
-    amplitude: float        #: RMS |u'| / u_surface of the smooth initial perturbation
-    noise: float            #: RMS |u'| / u_surface of the grid-scale initial noise
+    theta: float  #: inclination [deg]
+    g: float  #: gravity [m/s2]
+    h: float  #: layer depth [m]
+    ny: int  #: cells across the depth
+    length_ratio: float  #: domain length / h
+    aspect_ratio: float  #: cell length along the slope / cell height (dx/dy)
+    amplitude: float  #: RMS |u'| / u_surface of the smooth initial perturbation
+    noise: float  #: RMS |u'| / u_surface of the grid-scale initial noise
     modes: tuple[int, int]  #: stream-function modes along and across the layer
-    seed: int               #: random seed of the perturbation
+    seed: int  #: random seed of the perturbation
     diffusion_number: float  #: nu_bed dt / dy^2
-    end_time: float         #: [s]
-    stop_amplitude: float   #: stop when RMS(v) / u_surface exceeds it
-    n_writes: int           #: number of field writes
+    end_time: float  #: [s]
+    stop_amplitude: float  #: stop when RMS(v) / u_surface exceeds it
+    n_writes: int  #: number of field writes
 
     @property
     def dy(self) -> float:
@@ -74,7 +90,7 @@ class Experiment:
 
     @property
     def nx(self) -> int:
-        return max(1, int(round(self.length_ratio * self.ny / self.aspect_ratio)))
+        return max(1, round(self.length_ratio * self.ny / self.aspect_ratio))
 
     @property
     def length(self) -> float:
@@ -92,54 +108,74 @@ def read_experiment(case: str | os.PathLike[str]) -> Experiment:
     path = Path(case) / "constant" / "experiment"
     d = dictionary(path)
     modes = _entry(d, "modes", path, object)
-    if (not isinstance(modes, (list, tuple)) or len(modes) != 2
-            or not all(isinstance(m, (int, np.integer)) and not isinstance(m, bool) and m >= 1 for m in modes)):
+    if (
+        not isinstance(modes, (list, tuple))
+        or len(modes) != 2
+        or not all(isinstance(m, (int, np.integer)) and not isinstance(m, bool) and m >= 1 for m in modes)
+    ):
         raise ValueError(f"{path}: modes = {modes!r} must be two integers >= 1, e.g. (4 2)")
     e = Experiment(
-        theta=_entry(d, "theta", path), g=_entry(d, "g", path), h=_entry(d, "h", path),
-        ny=_entry(d, "ny", path, int), length_ratio=_entry(d, "lengthRatio", path),
+        theta=_entry(d, "theta", path),
+        g=_entry(d, "g", path),
+        h=_entry(d, "h", path),
+        ny=_entry(d, "ny", path, int),
+        length_ratio=_entry(d, "lengthRatio", path),
         aspect_ratio=_entry(d, "aspectRatio", path) if "aspectRatio" in d else 1.0,
-        amplitude=_entry(d, "amplitude", path), noise=_entry(d, "noise", path), modes=(int(modes[0]), int(modes[1])),
-        seed=_entry(d, "seed", path, int), diffusion_number=_entry(d, "diffusionNumber", path),
-        end_time=_entry(d, "endTime", path), stop_amplitude=_entry(d, "stopAmplitude", path),
+        amplitude=_entry(d, "amplitude", path),
+        noise=_entry(d, "noise", path),
+        modes=(int(modes[0]), int(modes[1])),
+        seed=_entry(d, "seed", path, int),
+        diffusion_number=_entry(d, "diffusionNumber", path),
+        end_time=_entry(d, "endTime", path),
+        stop_amplitude=_entry(d, "stopAmplitude", path),
         n_writes=_entry(d, "nWrites", path, int),
     )
     checks = [
         ("theta", 0 < e.theta < 90, "in (0, 90) deg"),
-        ("g", e.g > 0, "> 0"), ("h", e.h > 0, "> 0"), ("ny", e.ny >= 4, ">= 4"),
+        ("g", e.g > 0, "> 0"),
+        ("h", e.h > 0, "> 0"),
+        ("ny", e.ny >= 4, ">= 4"),
         ("lengthRatio", e.length_ratio > 0, "> 0"),
         ("aspectRatio", e.aspect_ratio > 0, "> 0"),
         ("amplitude", 0 <= e.amplitude < 0.1, "in [0, 0.1)"),
         ("noise", 0 <= e.noise < 0.1, "in [0, 0.1)"),
-        ("diffusionNumber", e.diffusion_number > 0, "> 0"), ("endTime", e.end_time > 0, "> 0"),
-        ("stopAmplitude", e.stop_amplitude > e.amplitude + e.noise,
-         f"> amplitude + noise = {e.amplitude + e.noise:g}"),
+        ("diffusionNumber", e.diffusion_number > 0, "> 0"),
+        ("endTime", e.end_time > 0, "> 0"),
+        ("stopAmplitude", e.stop_amplitude > e.amplitude + e.noise, f"> amplitude + noise = {e.amplitude + e.noise:g}"),
         ("nWrites", e.n_writes >= 1, ">= 1"),
     ]
     for key, ok, legal in checks:
         if not ok:
             raise ValueError(f"{path}: {key} = {getattr(e, _ATTR.get(key, key), '?')!r} must be {legal}")
     if e.amplitude > 0 and (2 * e.modes[0] > e.nx / 4 or 2 * e.modes[1] > e.ny / 4):
-        raise ValueError(f"{path}: modes = {e.modes} too fine for {e.nx} x {e.ny} cells "
-                         "(the shortest initial wave must span at least 8 cells)")
+        raise ValueError(
+            f"{path}: modes = {e.modes} too fine for {e.nx} x {e.ny} cells "
+            "(the shortest initial wave must span at least 8 cells)"
+        )
     return e
 
 
-_ATTR = {"lengthRatio": "length_ratio", "aspectRatio": "aspect_ratio", "diffusionNumber": "diffusion_number",
-         "endTime": "end_time", "stopAmplitude": "stop_amplitude", "nWrites": "n_writes"}
+_ATTR = {
+    "lengthRatio": "length_ratio",
+    "aspectRatio": "aspect_ratio",
+    "diffusionNumber": "diffusion_number",
+    "endTime": "end_time",
+    "stopAmplitude": "stop_amplitude",
+    "nWrites": "n_writes",
+}
 
 
 @dataclass(frozen=True)
 class Material:
     """The grains and the mu(I) curve of ``constant/transportProperties``."""
 
-    d: float                #: grain diameter [m]
-    rho_p: float            #: grain density [kg/m3]
-    rho: float              #: bulk density [kg/m3]
+    d: float  #: grain diameter [m]
+    rho_p: float  #: grain density [kg/m3]
+    rho: float  #: bulk density [kg/m3]
     e_n: float
     mu_p: float
-    law: str                #: EKTdirect or EKTtable
-    low_I: str              #: "none" or "BarkerGray"
+    law: str  #: EKTdirect or EKTtable
+    low_I: str  #: "none" or "BarkerGray"
 
     @property
     def phi(self) -> float:
@@ -165,8 +201,7 @@ def read_material(case: str | os.PathLike[str]) -> Material:
     path = Path(case) / "constant" / "transportProperties"
     d = dictionary(path)
     if d.get("transportModel") != "granularMuI":
-        raise ValueError(f"{path}: transportModel = {d.get('transportModel')!r}; the experiment "
-                         "needs granularMuI")
+        raise ValueError(f"{path}: transportModel = {d.get('transportModel')!r}; the experiment needs granularMuI")
     c = d.get("granularMuICoeffs")
     if not isinstance(c, dict):
         raise KeyError(f"{path}: no granularMuICoeffs dictionary")
@@ -176,24 +211,30 @@ def read_material(case: str | os.PathLike[str]) -> Material:
     low = str(c.get(LOW_I_KEY, "none"))
     if low not in ("none", BARKER_GRAY):
         raise ValueError(f"{path}: {LOW_I_KEY} = {low!r}; legal: none, {BARKER_GRAY}")
-    return Material(d=_entry(c, "d", path), rho_p=_entry(c, "rho_p", path),
-                    rho=_entry(c, "rho", path), e_n=_entry(c, "e_n", path),
-                    mu_p=_entry(c, "mu_p", path), law=law, low_I=low)
+    return Material(
+        d=_entry(c, "d", path),
+        rho_p=_entry(c, "rho_p", path),
+        rho=_entry(c, "rho", path),
+        e_n=_entry(c, "e_n", path),
+        mu_p=_entry(c, "mu_p", path),
+        law=law,
+        low_I=low,
+    )
 
 
 @dataclass(frozen=True)
 class BaseState:
     """The steady uniform flow of a case: Bagnold profile of its curve at its angle."""
 
-    theta: float            #: [deg]
-    g: float                #: [m/s2]
-    h: float                #: [m]
-    d: float                #: [m]
-    phi: float              #: rho / rho_p
-    I: float                #: uniform inertial number, mu(I) = tan(theta)
-    mu: float               #: tan(theta)
-    n: float                #: I mu'(I) / mu at I
-    C: float                #: Barker et al. criterion at I (ill-posed when > 0)
+    theta: float  #: [deg]
+    g: float  #: [m/s2]
+    h: float  #: [m]
+    d: float  #: [m]
+    phi: float  #: rho / rho_p
+    I: float  #: uniform inertial number, mu(I) = tan(theta)
+    mu: float  #: tan(theta)
+    n: float  #: I mu'(I) / mu at I
+    C: float  #: Barker et al. criterion at I (ill-posed when > 0)
 
     @property
     def u_surface(self) -> float:
@@ -204,14 +245,14 @@ class BaseState:
     def velocity(self, y: np.ndarray) -> np.ndarray:
         from ektfoam.validation import bagnold
 
-        return bagnold.bagnold_velocity(np.clip(y, 0.0, self.h), self.h, self.theta, self.I,
-                                        self.d, self.phi, self.g)
+        return bagnold.bagnold_velocity(np.clip(y, 0.0, self.h), self.h, self.theta, self.I, self.d, self.phi, self.g)
 
     def viscosity(self, y: np.ndarray | float) -> np.ndarray | float:
         """``nu = mu d sqrt(g cos(theta) (h - y) / phi) / I`` [m2/s] (mu p/(rho gammaDot))."""
         c = math.cos(math.radians(self.theta))
-        return self.mu * self.d * np.sqrt(self.g * c * np.clip(self.h - np.asarray(y, float), 0, None)
-                                          / self.phi) / self.I
+        return (
+            self.mu * self.d * np.sqrt(self.g * c * np.clip(self.h - np.asarray(y, float), 0, None) / self.phi) / self.I
+        )
 
     @property
     def nu_bed(self) -> float:
@@ -229,19 +270,31 @@ def base_state(exp: Experiment, mat: Material) -> BaseState:
 
     curve = mat.curve()
     mu_inf = float(curve.model.mu_inf if hasattr(curve, "model") else curve.mu_inf)
-    I = bagnold.inertial_number(lambda x: float(curve.mu(x)), exp.theta, mu_s=float(curve.mu(1e-12)),
-                                mu_inf=mu_inf, I_min=1e-12, I_max=10.0)
+    I = bagnold.inertial_number(
+        lambda x: float(curve.mu(x)), exp.theta, mu_s=float(curve.mu(1e-12)), mu_inf=mu_inf, I_min=1e-12, I_max=10.0
+    )
     wp = well_posedness(curve, I)
-    return BaseState(theta=exp.theta, g=exp.g, h=exp.h, d=mat.d, phi=mat.phi, I=I,
-                     mu=math.tan(math.radians(exp.theta)), n=float(wp.n), C=float(wp.C))
+    return BaseState(
+        theta=exp.theta,
+        g=exp.g,
+        h=exp.h,
+        d=mat.d,
+        phi=mat.phi,
+        I=I,
+        mu=math.tan(math.radians(exp.theta)),
+        n=float(wp.n),
+        C=float(wp.C),
+    )
 
 
 # --------------------------------------------------------------------------------------
 # Writing the case
 # --------------------------------------------------------------------------------------
 
-def stream_function_perturbation(x: np.ndarray, y: np.ndarray, length: float, h: float,
-                                 modes: tuple[int, int], seed: int) -> tuple[np.ndarray, np.ndarray]:
+
+def stream_function_perturbation(
+    x: np.ndarray, y: np.ndarray, length: float, h: float, modes: tuple[int, int], seed: int
+) -> tuple[np.ndarray, np.ndarray]:
     """Velocity ``(u', v')`` of a random stream function, unscaled, at points ``(x, y)``.
 
     .. math::
@@ -272,8 +325,9 @@ def stream_function_perturbation(x: np.ndarray, y: np.ndarray, length: float, h:
     return u, v
 
 
-def grid_noise(x: np.ndarray, y: np.ndarray, nx: int, ny: int, dx: float, dy: float,
-               seed: int) -> tuple[np.ndarray, np.ndarray]:
+def grid_noise(
+    x: np.ndarray, y: np.ndarray, nx: int, ny: int, dx: float, dy: float, seed: int
+) -> tuple[np.ndarray, np.ndarray]:
     """Discretely divergence-free noise at the cell centres of the uniform ``nx x ny`` mesh.
 
     A stream function ``psi`` with independent standard-normal values at the mesh vertices
@@ -296,11 +350,13 @@ def grid_noise(x: np.ndarray, y: np.ndarray, nx: int, ny: int, dx: float, dy: fl
 
 
 def _header(obj: str) -> str:
-    return ("/*--------------------------------*- C++ -*----------------------------------*\\\n"
-            "  ektFoam tutorial wellPosedness (OpenFOAM v1912)\n"
-            "\\*---------------------------------------------------------------------------*/\n"
-            "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n"
-            f"    object      {obj};\n}}\n")
+    return (
+        "/*--------------------------------*- C++ -*----------------------------------*\\\n"
+        "  ektFoam tutorial wellPosedness (OpenFOAM v1912)\n"
+        "\\*---------------------------------------------------------------------------*/\n"
+        "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n"
+        f"    object      {obj};\n}}\n"
+    )
 
 
 def _write_atomic(path: Path, text: str) -> None:
@@ -331,19 +387,34 @@ def setup_case(case: str | os.PathLike[str]) -> dict[str, Any]:
     yc = (k + 0.5) * dy
     xc = (exp.nx // 2 + 0.5) * exp.dx
     d = {
-        "h": exp.h, "L": exp.length, "dz": dy, "nx": exp.nx, "ny": exp.ny,
-        "theta": exp.theta, "g": exp.g,
-        "Su": (exp.g * math.sin(th), 0.0, 0.0), "gNormal": (0.0, -exp.g * math.cos(th), 0.0),
-        "pRefPoint": (xc, yc, 0.5 * dy), "pRefValue": exp.g * math.cos(th) * (exp.h - yc),
-        "dtTarget": dt, "dtStart": 1e-6 * dt, "endTime": exp.end_time,
+        "h": exp.h,
+        "L": exp.length,
+        "dz": dy,
+        "nx": exp.nx,
+        "ny": exp.ny,
+        "theta": exp.theta,
+        "g": exp.g,
+        "Su": (exp.g * math.sin(th), 0.0, 0.0),
+        "gNormal": (0.0, -exp.g * math.cos(th), 0.0),
+        "pRefPoint": (xc, yc, 0.5 * dy),
+        "pRefValue": exp.g * math.cos(th) * (exp.h - yc),
+        "dtTarget": dt,
+        "dtStart": 1e-6 * dt,
+        "endTime": exp.end_time,
         "writeInterval": exp.end_time / exp.n_writes,
         "stopValue": (exp.stop_amplitude * st.u_surface) ** 2,
-        "I_theta": st.I, "uSurface": st.u_surface, "nuBed": st.nu_bed, "C": st.C, "n": st.n,
+        "I_theta": st.I,
+        "uSurface": st.u_surface,
+        "nuBed": st.nu_bed,
+        "C": st.C,
+        "n": st.n,
     }
-    lines = [_header("derived"),
-             "// Written by `ektfoam wellposedness-experiment setup` from constant/experiment",
-             f"// and constant/transportProperties ({mat.label}): do not edit (Allclean removes it).",
-             ""]
+    lines = [
+        _header("derived"),
+        "// Written by `ektfoam wellposedness-experiment setup` from constant/experiment",
+        f"// and constant/transportProperties ({mat.label}): do not edit (Allclean removes it).",
+        "",
+    ]
     for key, v in d.items():
         if isinstance(v, tuple):
             val = "(" + " ".join(f"{c:.12g}" for c in v) + ")"
@@ -387,6 +458,4 @@ def perturb_case(case: str | os.PathLike[str]) -> dict[str, float]:
     set_internal_field(case / "0" / "U", U)
     p_rgh = np.full(x.size, exp.g * math.cos(math.radians(exp.theta)) * exp.h)
     set_internal_field(case / "0" / "p_rgh", p_rgh)
-    return {"rms_u": rms(up, vp) / st.u_surface,
-            "rms_v": math.sqrt(float(np.mean(vp * vp))) / st.u_surface}
-
+    return {"rms_u": rms(up, vp) / st.u_surface, "rms_v": math.sqrt(float(np.mean(vp * vp))) / st.u_surface}

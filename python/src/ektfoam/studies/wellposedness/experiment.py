@@ -1,6 +1,7 @@
 """The whole well-posedness experiment: the run plan (resolutions, raw and Barker-Gray, the
 time-step check), clones of the tutorial run one after the other, figures and a summary.
 """
+
 from __future__ import annotations
 
 import json
@@ -14,11 +15,23 @@ from typing import Any
 from .case import BARKER_GRAY, LOW_I_KEY, TUTORIAL, _write_atomic, read_experiment
 from .plots import plot_amplitude, plot_fields, plot_rates, plot_timestep
 
-__all__ = ["cpp_has_low_I_regularisation", "RunSpec", "default_plan", "TIMESTEP_CHECK", "timestep_plan", "check_plan", "prepare_run", "run_case", "run_experiment", "results_table"]
+__all__ = [
+    "cpp_has_low_I_regularisation",
+    "RunSpec",
+    "default_plan",
+    "TIMESTEP_CHECK",
+    "timestep_plan",
+    "check_plan",
+    "prepare_run",
+    "run_case",
+    "run_experiment",
+    "results_table",
+]
 
 # --------------------------------------------------------------------------------------
 # The whole experiment
 # --------------------------------------------------------------------------------------
+
 
 def cpp_has_low_I_regularisation(repo: Path | None = None) -> bool:
     """True when the C++ granularMuI model reads ``lowIRegularisation`` (source grep)."""
@@ -40,8 +53,8 @@ class RunSpec:
 
     ny: int
     low_I: str = "none"
-    entries: dict[str, Any] = field(default_factory=dict)   #: constant/experiment overrides
-    group: str = "refinement"   #: "refinement" (the mesh study) or "timestep" (the dt check)
+    entries: dict[str, Any] = field(default_factory=dict)  #: constant/experiment overrides
+    group: str = "refinement"  #: "refinement" (the mesh study) or "timestep" (the dt check)
 
     @property
     def name(self) -> str:
@@ -63,6 +76,7 @@ def default_plan(resolutions: Sequence[int], regularised: bool) -> list[RunSpec]
       waves are the longest), with cells 4 times longer than high (the waves that remain are
       long along the slope; checked on 64 cells, :func:`check_plan`).
     """
+
     def entries(n: int, low_I: str) -> dict[str, Any]:
         if n < 128:
             return {}
@@ -82,8 +96,7 @@ def timestep_plan(ny: int = 64) -> list[RunSpec]:
     """The time-step check: raw EKT at ``ny`` cells, cells 4 times longer than high (the
     growing wave is 10 times longer along the slope than across, so this costs little
     accuracy and a quarter of the cells), ``diffusionNumber`` 2.5, 1.25 and 0.625."""
-    return [RunSpec(ny, "none", {"aspectRatio": 4, "diffusionNumber": d}, group="timestep")
-            for d in TIMESTEP_CHECK]
+    return [RunSpec(ny, "none", {"aspectRatio": 4, "diffusionNumber": d}, group="timestep") for d in TIMESTEP_CHECK]
 
 
 def check_plan(ny: int = 64, regularised: bool = True) -> list[RunSpec]:
@@ -99,8 +112,7 @@ def prepare_run(spec: RunSpec, root: Path, tutorial: Path = TUTORIAL) -> Path:
     case = clone_case(tutorial, root / spec.name, overwrite=True)
     set_entries(case / "constant" / "experiment", {"ny": spec.ny, **spec.entries})
     if spec.low_I != "none":
-        set_entries(case / "constant" / "transportProperties",
-                    {f"granularMuICoeffs/{LOW_I_KEY}": spec.low_I})
+        set_entries(case / "constant" / "transportProperties", {f"granularMuICoeffs/{LOW_I_KEY}": spec.low_I})
     return case
 
 
@@ -110,16 +122,18 @@ def run_case(case: Path, *, timeout: float = 4 * 3600.0) -> dict[str, Any]:
     proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True, timeout=timeout)
     wall = time.perf_counter() - t0
     if proc.returncode != 0:
-        raise RuntimeError(f"{case}/Allrun failed (exit {proc.returncode}):\n{proc.stdout[-2000:]}"
-                           f"\n{proc.stderr[-2000:]}")
+        raise RuntimeError(
+            f"{case}/Allrun failed (exit {proc.returncode}):\n{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}"
+        )
     summary = json.loads((case / "wellPosedness" / "summary.json").read_text())
     summary["wall_time"] = wall
     _write_atomic(case / "wellPosedness" / "summary.json", json.dumps(summary, indent=2) + "\n")
     return summary
 
 
-def run_experiment(output: Path, work: Path, specs: Sequence[RunSpec], *, reuse: bool = False,
-                   progress: bool = True) -> list[dict[str, Any]]:
+def run_experiment(
+    output: Path, work: Path, specs: Sequence[RunSpec], *, reuse: bool = False, progress: bool = True
+) -> list[dict[str, Any]]:
     """Run ``specs`` one after the other (each run is serial: one core), then the figures.
 
     With ``reuse`` a run whose ``wellPosedness/summary.json`` exists in ``work`` is read,
@@ -139,13 +153,15 @@ def run_experiment(output: Path, work: Path, specs: Sequence[RunSpec], *, reuse:
             summary = run_case(case)
         summary["name"] = spec.name
         summary["group"] = spec.group
-        summary["diffusionNumber"] = float(spec.entries.get("diffusionNumber",
-                                                            read_experiment(case).diffusion_number))
+        summary["diffusionNumber"] = float(spec.entries.get("diffusionNumber", read_experiment(case).diffusion_number))
         summary["case"] = str(case.resolve())
         results.append(summary)
         if progress:
-            print(f"  {spec.name}: growth rate {summary['measured_rate']:+.4g} 1/s, "
-                  f"{summary['steps']} steps, solver CPU {summary.get('cpu_time', float('nan')):.0f} s", flush=True)
+            print(
+                f"  {spec.name}: growth rate {summary['measured_rate']:+.4g} 1/s, "
+                f"{summary['steps']} steps, solver CPU {summary.get('cpu_time', float('nan')):.0f} s",
+                flush=True,
+            )
     figs = output / "figures"
     figs.mkdir(parents=True, exist_ok=True)
     main_runs = [r for r in results if r["group"] == "refinement"]
@@ -164,9 +180,11 @@ def run_experiment(output: Path, work: Path, specs: Sequence[RunSpec], *, reuse:
 
 def results_table(results: Sequence[dict[str, Any]]) -> str:
     """A markdown table of the runs."""
-    rows = ["| N | cells | curve | D | I_theta | C | growth rate [1/s] | dominant wave: s, cells/wavelength | "
-            "continuum rate of that wave [1/s] | steps | solver CPU [s] |",
-            "|---|---|---|---|---|---|---|---|---|---|---|"]
+    rows = [
+        "| N | cells | curve | D | I_theta | C | growth rate [1/s] | dominant wave: s, cells/wavelength | "
+        "continuum rate of that wave [1/s] | steps | solver CPU [s] |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
     for r in results:
         m = r["mode"]
         rows.append(
@@ -174,6 +192,6 @@ def results_table(results: Sequence[dict[str, Any]]) -> str:
             f"{'raw EKT' if r['lowIRegularisation'] == 'none' else 'Barker-Gray'} | "
             f"{r.get('diffusionNumber', float('nan')):g} | {r['I_theta']:.4f} | "
             f"{r['C']:+.4f} | {r['measured_rate']:+.3g} | {m['s']:.3f}, {m['wavelength_cells']:.1f} | "
-            f"{m['frozen_coefficient_rate']:+.3g} | {r['steps']} | {r.get('cpu_time', float('nan')):.0f} |")
+            f"{m['frozen_coefficient_rate']:+.3g} | {r['steps']} | {r.get('cpu_time', float('nan')):.0f} |"
+        )
     return "\n".join(rows)
-

@@ -1,6 +1,7 @@
 """Figures of the well-posedness experiment (amplitude histories, rates against the mesh,
 perturbation fields, the time-step check).
 """
+
 from __future__ import annotations
 
 import math
@@ -18,8 +19,8 @@ __all__ = ["plot_amplitude", "plot_rates", "plot_fields", "plot_timestep"]
 # Figures
 # --------------------------------------------------------------------------------------
 
-def _figure(width: float = 5.6, height: float = 4.0, nrows: int = 1, ncols: int = 1,
-            grid: bool = False):
+
+def _figure(width: float = 5.6, height: float = 4.0, nrows: int = 1, ncols: int = 1, grid: bool = False):
     """A figure and its axes: one Axes, or (``grid`` or several) a 2-D array of them."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -55,14 +56,17 @@ def plot_amplitude(results: Sequence[dict[str, Any]], path: Path) -> Path:
     for r in sorted(results, key=lambda r: (r["lowIRegularisation"], r["ny"])):
         h = _load_history(Path(r["case"]))
         raw = r["lowIRegularisation"] == "none"
-        ax.semilogy(h[:, 0] * 1e3, h[:, 1], "-" if raw else "--", color=_colour(r["ny"], all_ny),
-                    lw=1.6 if raw else 1.2,
-                    label=f"{r['ny']} cells, {'raw EKT' if raw else 'Barker-Gray'}: "
-                          f"{r['measured_rate']:+.3g} 1/s")
+        ax.semilogy(
+            h[:, 0] * 1e3,
+            h[:, 1],
+            "-" if raw else "--",
+            color=_colour(r["ny"], all_ny),
+            lw=1.6 if raw else 1.2,
+            label=f"{r['ny']} cells, {'raw EKT' if raw else 'Barker-Gray'}: {r['measured_rate']:+.3g} 1/s",
+        )
     ax.set_xlabel("t [ms]")
     ax.set_ylabel(r"RMS($v$) / $u_{surface}$")
-    ax.set_title("Perturbation of the Bagnold flow (rates: steepest 10 % window of each run)",
-                 fontsize=9)
+    ax.set_title("Perturbation of the Bagnold flow (rates: steepest 10 % window of each run)", fontsize=9)
     ax.legend(fontsize=7, ncol=2)
     ax.grid(True, which="both", alpha=0.3)
     return _save(fig, path)
@@ -76,20 +80,44 @@ def plot_rates(results: Sequence[dict[str, Any]], path: Path) -> Path:
         if not rs:
             continue
         ax.plot([r["ny"] for r in rs], [r["measured_rate"] for r in rs], mk + "-", label=lab)
-    raw = sorted((r for r in results if r["lowIRegularisation"] == "none" and r["measured_rate"] > 0),
-                 key=lambda r: r["ny"])
+    raw = sorted(
+        (r for r in results if r["lowIRegularisation"] == "none" and r["measured_rate"] > 0), key=lambda r: r["ny"]
+    )
     if raw:
         ref = raw[-1]
         n = np.array(sorted({r["ny"] for r in results}), float)
-        ax.plot(n, ref["measured_rate"] * (n / ref["ny"]) ** 2, "k:", lw=1,
-                label=rf"$\propto N^2$ (through {ref['ny']} cells)")
-        ax.plot([r["ny"] for r in raw], [r["mode"]["frozen_coefficient_rate"] for r in raw], "o",
-                mfc="none", color="C0", label=r"continuum $\nu k^2 \lambda(s)$ of the wave seen")
-    est = sorted((r for r in results if r["lowIRegularisation"] == "none"
-                  and (r.get("second_order_estimate") or {}).get("rate_mid_depth")), key=lambda r: r["ny"])
+        ax.plot(
+            n,
+            ref["measured_rate"] * (n / ref["ny"]) ** 2,
+            "k:",
+            lw=1,
+            label=rf"$\propto N^2$ (through {ref['ny']} cells)",
+        )
+        ax.plot(
+            [r["ny"] for r in raw],
+            [r["mode"]["frozen_coefficient_rate"] for r in raw],
+            "o",
+            mfc="none",
+            color="C0",
+            label=r"continuum $\nu k^2 \lambda(s)$ of the wave seen",
+        )
+    est = sorted(
+        (
+            r
+            for r in results
+            if r["lowIRegularisation"] == "none" and (r.get("second_order_estimate") or {}).get("rate_mid_depth")
+        ),
+        key=lambda r: r["ny"],
+    )
     if est:
-        ax.plot([r["ny"] for r in est], [r["second_order_estimate"]["rate_mid_depth"] for r in est],
-                "x--", color="0.4", lw=0.8, label="second-order scheme estimate (mid-depth nu)")
+        ax.plot(
+            [r["ny"] for r in est],
+            [r["second_order_estimate"]["rate_mid_depth"] for r in est],
+            "x--",
+            color="0.4",
+            lw=0.8,
+            label="second-order scheme estimate (mid-depth nu)",
+        )
     ax.axhline(0.0, color="0.5", lw=0.8)
     ax.set_xscale("log", base=2)
     ax.set_yscale("symlog", linthresh=10.0)
@@ -114,15 +142,15 @@ def plot_fields(results: Sequence[dict[str, Any]], path: Path) -> Path:
         h = float(f["h"])
         L = v.shape[1] * float(f["dx"])
         lim = float(np.max(np.abs(v)))
-        im = ax.imshow(v, origin="lower", cmap="RdBu_r", vmin=-lim, vmax=lim, aspect="auto",
-                       extent=(0, L / h, 0, 1))
+        im = ax.imshow(v, origin="lower", cmap="RdBu_r", vmin=-lim, vmax=lim, aspect="auto", extent=(0, L / h, 0, 1))
         fig.colorbar(im, ax=ax, label=r"$v/u_{surface}$", fraction=0.04)
         raw = r["lowIRegularisation"] == "none"
-        title = (f"{r['ny']} cells across, {'raw EKT' if raw else 'Barker-Gray branch'}, "
-                 f"t = {float(f['time']) * 1e3:.0f} ms")
+        title = (
+            f"{r['ny']} cells across, {'raw EKT' if raw else 'Barker-Gray branch'}, t = {float(f['time']) * 1e3:.0f} ms"
+        )
         if raw:
             # crests of the fastest growing plane wave: k.x = const, tan(phi) = ky/kx from s_max
-            phi = 0.5 * (math.pi - math.asin(r["s_max"]))     # the branch with ky >> kx
+            phi = 0.5 * (math.pi - math.asin(r["s_max"]))  # the branch with ky >> kx
             slope = -1.0 / math.tan(phi)
             x0 = np.array([0.0, L / h])
             for c in (0.3, 0.6):
@@ -141,8 +169,12 @@ def plot_timestep(results: Sequence[dict[str, Any]], path: Path) -> Path:
     rs = sorted(results, key=lambda r: -r["diffusionNumber"])
     for k, r in enumerate(rs):
         h = _load_history(Path(r["case"]))
-        axes[0, 0].semilogy(h[:, 0] * 1e3, h[:, 1], color=_COLOURS[k % len(_COLOURS)],
-                            label=f"D = {r['diffusionNumber']:g}: {r['measured_rate']:+.3g} 1/s")
+        axes[0, 0].semilogy(
+            h[:, 0] * 1e3,
+            h[:, 1],
+            color=_COLOURS[k % len(_COLOURS)],
+            label=f"D = {r['diffusionNumber']:g}: {r['measured_rate']:+.3g} 1/s",
+        )
     axes[0, 0].set_xlabel("t [ms]")
     axes[0, 0].set_ylabel(r"RMS($v$) / $u_{surface}$")
     axes[0, 0].legend(fontsize=7)
@@ -162,4 +194,3 @@ def plot_timestep(results: Sequence[dict[str, Any]], path: Path) -> Path:
     for ax in axes[0]:
         ax.grid(True, alpha=0.3)
     return _save(fig, path)
-

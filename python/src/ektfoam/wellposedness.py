@@ -514,7 +514,7 @@ def short_wave_growth(mu: float, n: float) -> tuple[float, float]:
     if not (0.0 <= n <= 1.0) or not math.isfinite(n):
         raise ValueError(f"n = {n!r}: I mu'/mu must be in [0, 1]")
     s = np.linspace(-1.0, 1.0, 4001)
-    lam = growth_factor(mu, n, s)
+    lam = np.asarray(growth_factor(mu, n, s))
     k = int(np.argmax(lam))
     lo, hi = s[max(k - 1, 0)], s[min(k + 1, s.size - 1)]
     res = minimize_scalar(
@@ -565,7 +565,7 @@ def second_order_estimate(mu: float, n: float) -> tuple[float, float, float]:
     beta = mu * (1.0 - 0.5 * n)
 
     def best(sv: float) -> float:
-        lam = growth_factor(mu, n, sv)
+        lam = float(growth_factor(mu, n, sv))
         if lam <= 0:
             return 0.0
         a = (1.0 - n) * (1.0 - sv * sv) / (1.0 - beta * sv)
@@ -581,7 +581,7 @@ def second_order_estimate(mu: float, n: float) -> tuple[float, float, float]:
         options={"xatol": 1e-12},
     )
     sv = float(res.x) if -res.fun >= best(s0) else s0
-    lam_s = growth_factor(mu, n, sv)
+    lam_s = float(growth_factor(mu, n, sv))
     a = (1.0 - n) * (1.0 - sv * sv) / (1.0 - beta * sv)
     q = lam_s / (2.0 * a)
     return 2.0 * math.asin(math.sqrt(min(q, 1.0))), sv, lam_s * lam_s / a

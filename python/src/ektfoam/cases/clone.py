@@ -63,11 +63,15 @@ def set_entries(path: str | os.PathLike[str], entries: Mapping[str, Any]) -> Non
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such dictionary")
-    f = FoamFile(path)
+    f: Any = FoamFile(path)  # entries typed at run time
     with f:  # one write for all edits
         for key, value in entries.items():
-            keys = tuple(key.split("/"))
-            f[keys if len(keys) > 1 else keys[0]] = value
+            first, *rest = key.split("/")
+            if rest:
+                nested = (first, *rest)
+                f[nested] = value
+            else:
+                f[first] = value
 
 
 def set_patch_value(path: str | os.PathLike[str], patch: str, value: Sequence[float] | float) -> None:
@@ -78,7 +82,8 @@ def set_patch_value(path: str | os.PathLike[str], patch: str, value: Sequence[fl
     f = FoamFieldFile(path)
     if patch not in f.boundary_field:
         raise KeyError(f"{path}: no patch {patch!r} in boundaryField (has {sorted(f.boundary_field)})")
-    f.boundary_field[patch]["value"] = value
+    bf: Any = f.boundary_field  # patch sub-dictionaries, typed at run time
+    bf[patch]["value"] = value
 
 
 def set_internal_field(path: str | os.PathLike[str], values: np.ndarray) -> None:

@@ -51,7 +51,8 @@ def dictionary(path: str | os.PathLike[str]) -> dict[str, Any]:
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such dictionary")
-    out = dict(FoamFile(path).as_dict())
+    # OpenFOAM dictionaries are typed at run time: entries are checked where they are used
+    out: dict[str, Any] = {str(k): v for k, v in FoamFile(path).as_dict().items()}
     out.pop("FoamFile", None)
     return out
 
@@ -112,7 +113,7 @@ def patch_value(case: str | os.PathLike[str], time: str, name: str, patch: str) 
     if not path.is_file():
         raise FileNotFoundError(f"{path}: field {name!r} not written at time {time}")
     f = FoamFieldFile(path)
-    bf = f.boundary_field
+    bf: Any = f.boundary_field  # patch sub-dictionaries, typed at run time
     if patch not in bf:
         raise KeyError(f"{path}: no patch {patch!r} in boundaryField (has {sorted(bf)})")
     entry = bf[patch]

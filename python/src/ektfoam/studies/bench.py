@@ -190,7 +190,7 @@ def _set_cells(case: Path, kind: str, n: int) -> None:
     if kind == "inclinedPlane":
         set_entries(bm, {"ny": n})
         return
-    f = FoamFile(bm)
+    f: Any = FoamFile(bm)  # entries typed at run time
     blocks = list(f["blocks"])
     # ['hex', [vertices], [nx, ny, nz], 'simpleGrading', [...]]: one block, cells across y
     counts = list(blocks[2])
@@ -203,7 +203,7 @@ def prepare(variant: Variant, root: Path, dst: Path) -> Path:
     from foamlib import FoamFile
 
     case = clone_case(root / "tutorials" / TUTORIALS[variant.case], dst, overwrite=True)
-    tp = FoamFile(case / "constant" / "transportProperties")
+    tp: Any = FoamFile(case / "constant" / "transportProperties")
     with tp:
         for k in variant.remove:
             if ("granularMuICoeffs", k) in tp:
@@ -282,7 +282,8 @@ def run_variant(variant: Variant, root: Path, work: Path, repeats: int = 1, time
 
 def _result_from_row(r: dict[str, Any]) -> Result:
     fields = {f.name for f in dataclasses.fields(Variant)}
-    v = Variant(**{k: (tuple(val) if k == "remove" else val) for k, val in r.items() if k in fields})
+    kw: dict[str, Any] = {k: (tuple(val) if k == "remove" else val) for k, val in r.items() if k in fields}
+    v = Variant(**kw)
     return Result(
         v,
         int(r["cells_run"]),

@@ -241,7 +241,8 @@ def scan_fields(case: str | os.PathLike[str], *, nu_field: str | None = None, ke
             except (KeyError, TypeError):
                 continue  # not a field file
             arrays = [np.asarray(internal, float)]
-            for patch in ff.boundary_field.values():
+            bf: Any = ff.boundary_field  # patch sub-dictionaries, typed at run time
+            for patch in bf.values():
                 if patch is not None and "value" in patch:
                     arrays.append(np.asarray(patch["value"], float))
             files += 1
@@ -383,13 +384,15 @@ def edit_coeffs(path: Path, prefix: Sequence[str], entries: Mapping[str, Any] = 
     """
     from foamlib import FoamFile
 
-    f = FoamFile(path)
+    f: Any = FoamFile(path)  # entries typed at run time
     with f:
         for key in remove:
-            if (*prefix, key) in f:
-                del f[(*prefix, key)]
+            nested = (*prefix, key)
+            if nested in f:
+                del f[nested]
         for key, value in entries.items():
-            f[(*prefix, key)] = value
+            nested = (*prefix, key)
+            f[nested] = value
 
 
 #: keywords of each regularisation (removed before another one is set)
@@ -457,7 +460,8 @@ def inclined_plane_case(
     case = clone_case(TUTORIALS / "inclinedPlane" / "pimpleFoam", dst, overwrite=True)
     set_entries(case / "system" / "blockMeshDict", {"ny": ny})
     cd = case / "system" / "controlDict"
-    tutorial_end = float(FoamFile(cd)["endTime"])
+    control: Any = FoamFile(cd)
+    tutorial_end = float(control["endTime"])
     set_entries(cd, {"endTime": 0})
     prepare_with_allrun(case, ["-angle", f"{theta:.10g}"], "pimpleFoam")
     set_entries(cd, {"maxDeltaT": 2e-3, **controls, "endTime": end_time if end_time is not None else tutorial_end})
@@ -785,19 +789,19 @@ def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
     if spec.kind == "shear":
         from ektfoam.cases.read import cell_centres
 
-        t = run.scan.times[-1]
-        y = cell_centres(run.case, t)[1]
+        last = run.scan.times[-1]
+        y = cell_centres(run.case, last)[1]
         f = last_fields(run, "U")
         ux = f["U"].reshape(-1, 3)[:, 0]
         out["profile_dev"] = float(np.max(np.abs(ux - 4.0 * y / 0.04)) / 4.0)
         out["max_interior_u"] = float(np.max(np.abs(ux)))
         if out["profile_dev"] > 1e-3:
             return out, (
-                f"**wrong steady state** at t = {float(t):.3g} s: the layer is stuck (abs(U) <= "
+                f"**wrong steady state** at t = {float(last):.3g} s: the layer is stuck (abs(U) <= "
                 f"{out['max_interior_u']:.1e} m/s), the shear is all in the moving wall's face"
             )
         return out, (
-            f"steady at t = {float(t):.3g} s; max deviation from the linear profile {out['profile_dev']:.1e} U_w"
+            f"steady at t = {float(last):.3g} s; max deviation from the linear profile {out['profile_dev']:.1e} U_w"
         )
     if spec.kind == "column":
         from ektfoam.validation import column_collapse as cc
@@ -835,7 +839,7 @@ def matrix(factor: float = 1e6) -> list[Spec]:
     viscosity at rest about ``factor`` times the typical one).
     """
     typ = typical_collapse_viscosity()
-    stiff_rest = {
+    stiff_rest: dict[str, Any] = {
         "theta": 20.0,
         "end_time": 0.1,
         "steady_stop": False,

@@ -377,7 +377,8 @@ def plot_sweep(
     ok = np.isfinite(I)
     lo, hi = (np.nanmin(I[ok]), np.nanmax(I[ok])) if ok.any() else (1e-3, 1.0)
     grid = np.logspace(math.log10(lo) - 0.5, math.log10(hi) + 0.3, 300)
-    has_nu = ref.alpha is not None
+    alpha_ref = ref.alpha
+    has_nu = alpha_ref is not None
     fig, ax = plt.subplots(
         2,
         2 if has_nu else 1,
@@ -397,9 +398,9 @@ def plot_sweep(
         ax[1, 0].axhline(tolerance, color="r", ls="--", lw=1, label=f"tolerance {tolerance:g}")
         ax[1, 0].legend(fontsize=8)
     ax[1, 0].set(xlabel="$I$", ylabel="rel. error")
-    if has_nu:
+    if alpha_ref is not None:
         nu = np.array([p.nu_sim for p in points])
-        ax[0, 1].semilogx(grid, ref.alpha(grid), "k-", lw=1, label="EKT $\\nu(I)$")
+        ax[0, 1].semilogx(grid, alpha_ref(grid), "k-", lw=1, label="EKT $\\nu(I)$")
         ax[0, 1].semilogx(I, nu, "o", mfc="none", label="simulated (alpha field)")
         ax[0, 1].set(ylabel=r"volume fraction $\nu$", title=r"$\nu(I)$")
         ax[0, 1].legend(fontsize=8)

@@ -12,6 +12,7 @@ import os
 import tempfile
 from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -80,8 +81,8 @@ def render(table: Table, object_name: str = "ektTable") -> str:
             f"checkPoints {int(err['checkPoints'])}; }}"
         )
     lines.append(f"nSegments       {len(table.segments)};")
-    for k, seg in enumerate(table.segments):
-        lines += ["", f"segment{k}", "{", f"    sStart  {_num(seg.s0)};", f"    sEnd    {_num(seg.s1)};"]
+    for i, seg in enumerate(table.segments):
+        lines += ["", f"segment{i}", "{", f"    sStart  {_num(seg.s0)};", f"    sEnd    {_num(seg.s1)};"]
         for name in ("mu", "dmu", "alpha", "dalpha"):
             lines.append(f"    {name}\n{_list(getattr(seg, name))};")
         lines.append("}")
@@ -137,7 +138,7 @@ def read_table(path: str | os.PathLike[str], *, expect: Mapping[str, float] | No
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such table file")
     try:
-        d = FoamFile(path).as_dict()
+        d: Any = FoamFile(path).as_dict()  # entries typed at run time, by _get/_float
     except Exception as exc:  # foamlib's parse errors: the file is not a dictionary
         raise TableError(f"{path}: not a readable OpenFOAM dictionary ({exc})") from exc
     rev = _get(d, "formatRevision", path)

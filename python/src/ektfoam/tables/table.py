@@ -46,7 +46,7 @@ class Segment:
 
     @property
     def nodes(self) -> NDArray[np.float64]:
-        return self.s0 + np.arange(self.n + 1) * self.h
+        return np.asarray(self.s0 + np.arange(self.n + 1) * self.h, dtype=np.float64)
 
     def check(self, where: str) -> None:
         names = ("mu", "dmu", "alpha", "dalpha")

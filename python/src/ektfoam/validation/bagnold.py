@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -66,7 +66,7 @@ def angle_range(law: MuILaw) -> tuple[float, float]:
 
 
 def inertial_number(
-    law: MuILaw | Callable[[float], float],
+    law: MuILaw | Callable[[float], Any],
     theta_deg: float,
     mu_s: float | None = None,
     mu_inf: float | None = None,
@@ -108,7 +108,7 @@ def inertial_number(
     from scipy.optimize import brentq
 
     theta = _check_angle(theta_deg)
-    mu = law if callable(law) and not hasattr(law, "mu") else law.mu
+    mu: Callable[[float], Any] = law if callable(law) and not hasattr(law, "mu") else law.mu
     if mu_s is None:
         mu_s = float(getattr(law, "mu_s", mu(I_min)))
     if mu_inf is None:

@@ -244,7 +244,7 @@ def analyse(case: str | Path) -> Deposit:
     col = read_column(case)
     C = cell_centres(case, "0")
     times, fronts, heights, profiles = [], [], [], []
-    x = None
+    x: np.ndarray | None = None
     for name in _times(case):
         if not (case / name / PHASE).is_file():
             continue
@@ -255,6 +255,7 @@ def analyse(case: str | Path) -> Deposit:
         profiles.append(h)
     if len(times) < 2:
         raise FileNotFoundError(f"{case}: fewer than two written times with {PHASE}; run the solver")
+    assert x is not None  # set with the first of the (>= 2) times
     return Deposit(col, np.array(times), np.array(fronts), np.array(heights), x, profiles)
 
 

@@ -184,7 +184,7 @@ def read_case(case: str | Path, time: str | None = None) -> InclinedPlaneCase:
     U = vector_field(case, time, "U", ncells)
     p_path = case / time / "p"
     p = scalar_field(case, time, "p", ncells)
-    dims = FoamFile(p_path).get("dimensions")
+    dims: Any = FoamFile(p_path).get("dimensions")
     dims = list(dims) if dims is not None else []
     kinematic = len(dims) >= 3 and [float(v) for v in dims[:3]] == [0.0, 2.0, -2.0]
     extra = {}

@@ -667,8 +667,8 @@ def plot(
             if name in ("Ux", "p"):
                 ax[2].semilogy(result.log.times[: r.size], r, lw=1, label=f"{name} initial residual")
         rate = next((c.reference for c in checks or () if c.quantity == "approach rate to steady state"), None)
-        r = result.log.residuals.get("Ux")
-        if rate is not None and r is not None and r.size:
+        rx = result.log.residuals.get("Ux")
+        if rate is not None and rx is not None and rx.size:
             t = result.log.times[: r.size]
             tt = np.linspace(t[-1] - math.log(1e5) / rate, t[-1], 2)
             ax[2].semilogy(

@@ -29,7 +29,7 @@ def read_spec(case: str | Path) -> dict[str, Any]:
     path = case / "system" / "ektValidation"
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no validation spec (a dictionary with 'kind' one of {sorted(KINDS)})")
-    spec = dict(FoamFile(path).as_dict())
+    spec: dict[str, Any] = {str(k): v for k, v in FoamFile(path).as_dict().items()}
     spec.pop("FoamFile", None)
     kind = spec.get("kind")
     if kind not in KINDS:

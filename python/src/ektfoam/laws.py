@@ -101,6 +101,11 @@ class JopForterrePouliquen:
         if not self.mu_2 > self.mu_s:
             raise ValueError(f"mu_2 = {self.mu_2!r} must be > mu_s = {self.mu_s!r}")
 
+    @property
+    def mu_inf(self) -> float:
+        """The limit of mu as I -> inf [-] (= mu_2; the name every mu(I) curve here shares)."""
+        return self.mu_2
+
     def __repr__(self) -> str:
         return f"JopForterrePouliquen(mu_s={self.mu_s!r}, mu_2={self.mu_2!r}, I_0={self.I_0!r})"
 

@@ -26,6 +26,8 @@ __all__ = [
     "patch_value",
     "patch_face_centres",
     "mesh_points",
+    "LogLine",
+    "analyse_log",
     "read_log",
     "as_float",
 ]
@@ -157,19 +159,72 @@ class LogSummary:
     ended: bool = False
 
 
+@dataclass(frozen=True)
+class LogLine:
+    """A solver-log line to collect per time step: PyFoam ``RegExpLineAnalyzer`` arguments.
+
+    ``regexp`` marks each number with ``(%f%)``; ``titles`` names them; ``accumulation``
+    (e.g. ``"max"``) combines several matches in one step; ``name`` is the analyzer's own name
+    (default: the key it is registered under).
+    """
+
+    regexp: str
+    titles: tuple[str, ...]
+    accumulation: str | None = None
+    name: str | None = None
+
+
+def analyse_log(
+    path: str | os.PathLike[str], *, timelines: bool = True, lines: Mapping[str, LogLine] | None = None
+) -> Any:
+    """Run PyFoam's ``BoundingLogAnalyzer`` over a solver log (nothing is written to the case).
+
+    Parameters
+    ----------
+    path : path
+        The log file.
+    timelines : bool
+        Keep the per-step histories (``analyzer.getAnalyzer(name).lines``).
+    lines : mapping of str to LogLine, optional
+        Extra lines to collect, each under its key (``analyzer.getAnalyzer(key)``).
+
+    Returns
+    -------
+    PyFoam.LogAnalysis.BoundingLogAnalyzer.BoundingLogAnalyzer
+        The analyzer, after the whole log.
+
+    Raises
+    ------
+    FileNotFoundError
+        No such log.
+    """
+    from PyFoam.LogAnalysis.BoundingLogAnalyzer import BoundingLogAnalyzer
+    from PyFoam.LogAnalysis.RegExpLineAnalyzer import RegExpLineAnalyzer
+
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no such log")
+    analyzer = BoundingLogAnalyzer(doTimelines=timelines, doFiles=False)
+    for key, line in (lines or {}).items():
+        extra = {} if line.accumulation is None else {"accumulation": line.accumulation}
+        analyzer.addAnalyzer(
+            key,
+            RegExpLineAnalyzer(
+                line.name or key, line.regexp, titles=list(line.titles), doTimelines=True, doFiles=False, **extra
+            ),
+        )
+    with open(path, errors="replace") as fh:
+        analyzer.analyze(fh)
+    return analyzer
+
+
 def read_log(path: str | os.PathLike[str]) -> LogSummary:
     """Analyse a solver log with PyFoam's ``BoundingLogAnalyzer`` (nothing written to the case).
 
     ``ended`` is True when the log contains OpenFOAM's closing ``End`` line and no FOAM FATAL.
     """
-    from PyFoam.LogAnalysis.BoundingLogAnalyzer import BoundingLogAnalyzer
-
     path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"{path}: no such log")
-    analyzer = BoundingLogAnalyzer(doTimelines=True, doFiles=False)
-    with open(path, errors="replace") as fh:
-        analyzer.analyze(fh)
+    analyzer = analyse_log(path)
     data: Mapping[str, Any] = analyzer.collectData()
     linear = {
         k: float(v)

@@ -71,12 +71,9 @@ def solver_seconds(log: Path) -> float:
     OpenFOAM's ClockTime has a resolution of one second; ExecutionTime (CPU seconds of the
     master process, 0.01 s resolution) equals the wall time of a process that has a core.
     """
-    from PyFoam.LogAnalysis.BoundingLogAnalyzer import BoundingLogAnalyzer
+    from ektfoam.cases.read import analyse_log
 
-    analyzer = BoundingLogAnalyzer(doTimelines=False, doFiles=False)
-    with open(log, errors="replace") as fh:
-        analyzer.analyze(fh)
-    return float(analyzer.getAnalyzer("Execution").time)
+    return float(analyse_log(log, timelines=False).getAnalyzer("Execution").time)
 
 
 def _jop_coeffs() -> dict[str, Any]:

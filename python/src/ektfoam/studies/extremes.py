@@ -118,26 +118,10 @@ def step_statistics(log: str | os.PathLike[str]) -> StepStatistics:
     ``deltaT`` is its time minus the start time 0, its Courant number nan). A fixed time step
     prints no ``deltaT`` lines: then the step is the difference of the ``Time =`` values.
     """
-    from PyFoam.LogAnalysis.BoundingLogAnalyzer import BoundingLogAnalyzer
-    from PyFoam.LogAnalysis.RegExpLineAnalyzer import RegExpLineAnalyzer
+    from ektfoam.cases.read import LogLine, analyse_log
 
-    path = Path(log)
-    if not path.is_file():
-        raise FileNotFoundError(f"{path}: no such log")
-    analyzer = BoundingLogAnalyzer(doTimelines=True, doFiles=False)
-    analyzer.addAnalyzer(
-        "PIMPLE",
-        RegExpLineAnalyzer(
-            "pimple",
-            r"^PIMPLE: [Ii]teration ([0-9]+)",
-            titles=["iteration"],
-            doTimelines=True,
-            doFiles=False,
-            accumulation="max",
-        ),
-    )
-    with open(path, errors="replace") as fh:
-        analyzer.analyze(fh)
+    pimple_line = LogLine(r"^PIMPLE: [Ii]teration ([0-9]+)", ("iteration",), accumulation="max", name="pimple")
+    analyzer = analyse_log(log, lines={"PIMPLE": pimple_line})
 
     it_lines = analyzer.getAnalyzer("Iterations").lines
     times = np.asarray(it_lines.getTimes(), float)

@@ -40,8 +40,9 @@ from typing import Any
 
 import numpy as np
 
-from ..cases.read import as_float, cell_centres, dictionary, scalar_field
+from ..cases.read import LogLine, analyse_log, as_float, cell_centres, dictionary, scalar_field
 from .report import Check
+from .spec import tolerances
 
 __all__ = [
     "Column",
@@ -187,25 +188,11 @@ def front_position(x: np.ndarray, h: np.ndarray, h_min: float) -> float:
 
 def volume_history(log: str | Path) -> tuple[np.ndarray, np.ndarray]:
     """Times and ``volIntegrate(alpha.granular)`` from a solver log (PyFoam log analysis)."""
-    from PyFoam.LogAnalysis.BoundingLogAnalyzer import BoundingLogAnalyzer
-    from PyFoam.LogAnalysis.RegExpLineAnalyzer import RegExpLineAnalyzer
-
     log = Path(log)
     if not log.is_file():
         raise FileNotFoundError(f"{log}: no solver log")
-    analyzer = BoundingLogAnalyzer(doTimelines=True, doFiles=False)
-    analyzer.addAnalyzer(
-        "volume",
-        RegExpLineAnalyzer(
-            "volume",
-            rf"^\s*volIntegrate\(\S*\) of {PHASE.replace('.', '[.]')} = (%f%)",
-            titles=["V"],
-            doTimelines=True,
-            doFiles=False,
-        ),
-    )
-    with open(log, errors="replace") as fh:
-        analyzer.analyze(fh)
+    volume = LogLine(rf"^\s*volIntegrate\(\S*\) of {PHASE.replace('.', '[.]')} = (%f%)", ("V",))
+    analyzer = analyse_log(log, lines={"volume": volume})
     lines = analyzer.getAnalyzer("volume").lines
     t = np.asarray(lines.getTimes(), float)
     if t.size == 0:
@@ -262,16 +249,6 @@ def analyse(case: str | Path) -> Deposit:
 # --- validation --------------------------------------------------------------------------------
 
 
-def _tolerances(spec: dict[str, Any]) -> dict[str, float]:
-    out = dict(DEFAULTS)
-    for key in DEFAULTS:
-        if key in spec:
-            out[key] = as_float(spec[key], f"system/ektValidation: {key}")
-            if not out[key] > 0:
-                raise ValueError(f"system/ektValidation: {key} = {out[key]:g} must be > 0")
-    return out
-
-
 def runout_check(a: float, runout: float, band: float) -> Check:
     """``runout`` inside the experimental band ``[(1 - band) lo, (1 + band) hi]``."""
     lo, hi = sorted((runout_lube(a), runout_lajeunesse(a)))
@@ -292,7 +269,7 @@ def runout_check(a: float, runout: float, band: float) -> Check:
 
 def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
     """Deposit of the latest time against the experimental fits; plots into ``outdir``."""
-    tol = _tolerances(spec)
+    tol = tolerances(spec, DEFAULTS)
     dep = analyse(case)
     col = dep.column
     checks = [runout_check(col.a, dep.runout, tol["runoutBand"])]

@@ -38,9 +38,19 @@ from typing import Any
 
 import numpy as np
 
-from ..cases.read import as_float, cell_centres, dictionary, latest_time, scalar_field, vector_field
+from ..cases.read import (
+    LogLine,
+    analyse_log,
+    as_float,
+    cell_centres,
+    dictionary,
+    latest_time,
+    scalar_field,
+    vector_field,
+)
 from . import bagnold
 from .report import Check
+from .spec import tolerances
 
 __all__ = [
     "InclinedPlaneCase",
@@ -228,21 +238,6 @@ def _coeff(coeffs: dict[str, Any], key: str, where: str, default: float | None =
     return as_float(coeffs[key], f"{where}: {key}")
 
 
-class _JopForterrePouliquen:
-    """mu(I) = mu_s + (mu_2 - mu_s) / (I_0 / I + 1) (Jop, Forterre & Pouliquen 2006)."""
-
-    def __init__(self, mu_s: float, mu_2: float, I_0: float) -> None:
-        if not (0 <= mu_s < mu_2 and I_0 > 0):
-            raise ValueError(
-                f"JopForterrePouliquen: need 0 <= mu_s < mu_2 and I_0 > 0 (got mu_s {mu_s}, mu_2 {mu_2}, I_0 {I_0})"
-            )
-        self.mu_s, self.mu_inf, self.I_0 = mu_s, mu_2, I_0
-
-    def mu(self, I):
-        I = np.asarray(I, float)
-        return self.mu_s + (self.mu_inf - self.mu_s) * I / (self.I_0 + I)
-
-
 def reference_law(transport: dict[str, Any], where: str = "transportProperties"):
     """The mu(I) curve a ``granularMuICoeffs`` dictionary selects (Python reference)."""
     coeffs = transport.get("granularMuICoeffs")
@@ -254,9 +249,14 @@ def reference_law(transport: dict[str, Any], where: str = "transportProperties")
 
         return EKT(_coeff(coeffs, "e_n", where), _coeff(coeffs, "mu_p", where))
     if law == "JopForterrePouliquen":
-        return _JopForterrePouliquen(
-            _coeff(coeffs, "mu_s", where), _coeff(coeffs, "mu_2", where), _coeff(coeffs, "I_0", where)
-        )
+        from ..laws import JopForterrePouliquen
+
+        try:
+            return JopForterrePouliquen(
+                _coeff(coeffs, "mu_s", where), _coeff(coeffs, "mu_2", where), _coeff(coeffs, "I_0", where)
+            )
+        except ValueError as exc:
+            raise ValueError(f"{where}: JopForterrePouliquen: {exc}") from None
     raise ValueError(
         f"{where}: law {law!r}: the inclined-plane validation knows EKTtable, EKTdirect and JopForterrePouliquen"
     )
@@ -306,25 +306,11 @@ def reference_profile(c: InclinedPlaneCase) -> Reference:
 
 def mean_velocity_history(log: str | Path, field_name: str = "U") -> tuple[np.ndarray, np.ndarray]:
     """Times and along-slope ``volAverage(U)`` from a solver log (PyFoam log analysis)."""
-    from PyFoam.LogAnalysis.BoundingLogAnalyzer import BoundingLogAnalyzer
-    from PyFoam.LogAnalysis.RegExpLineAnalyzer import RegExpLineAnalyzer
-
     log = Path(log)
     if not log.is_file():
         raise FileNotFoundError(f"{log}: no solver log")
-    analyzer = BoundingLogAnalyzer(doTimelines=True, doFiles=False)
-    analyzer.addAnalyzer(
-        "meanU",
-        RegExpLineAnalyzer(
-            "meanU",
-            rf"^\s*volAverage\(\S*\) of {field_name} = \((%f%) (%f%) (%f%)\)",
-            titles=["x", "y", "z"],
-            doTimelines=True,
-            doFiles=False,
-        ),
-    )
-    with open(log, errors="replace") as fh:
-        analyzer.analyze(fh)
+    mean_u = LogLine(rf"^\s*volAverage\(\S*\) of {field_name} = \((%f%) (%f%) (%f%)\)", ("x", "y", "z"))
+    analyzer = analyse_log(log, lines={"meanU": mean_u})
     lines = analyzer.getAnalyzer("meanU").lines
     t = np.asarray(lines.getTimes(), float)
     if t.size == 0:
@@ -343,16 +329,6 @@ def steady_state_time(t: np.ndarray, u: np.ndarray, band: float) -> float:
         return float(t[0])
     last = int(np.nonzero(outside)[0][-1])
     return float(t[min(last + 1, t.size - 1)])
-
-
-def _tolerances(spec: dict[str, Any]) -> dict[str, float]:
-    out = dict(DEFAULTS)
-    for key in DEFAULTS:
-        if key in spec:
-            out[key] = as_float(spec[key], f"system/ektValidation: {key}")
-            if not out[key] > 0:
-                raise ValueError(f"system/ektValidation: {key} = {out[key]:g} must be > 0")
-    return out
 
 
 def _plot(
@@ -398,7 +374,7 @@ def _plot(
 
 def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
     """Compare the latest time of ``case`` with its analytic profile; plots into ``outdir``."""
-    tol = _tolerances(spec)
+    tol = tolerances(spec, DEFAULTS)
     c = read_case(case)
     ref = reference_profile(c)
     checks: list[Check] = []

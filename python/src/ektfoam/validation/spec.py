@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -35,3 +36,22 @@ def read_spec(case: str | Path) -> dict[str, Any]:
     if kind not in KINDS:
         raise ValueError(f"{path}: kind {kind!r} is not one of {sorted(KINDS)}")
     return spec
+
+
+def tolerances(spec: Mapping[str, Any], defaults: Mapping[str, float]) -> dict[str, float]:
+    """The tolerances of a validation: ``defaults``, each overridden by the spec's entry of that name.
+
+    Raises
+    ------
+    ValueError
+        An entry that is not a number, or not > 0.
+    """
+    from ..cases.read import as_float
+
+    out = dict(defaults)
+    for key in defaults:
+        if key in spec:
+            out[key] = as_float(spec[key], f"system/ektValidation: {key}")
+            if not out[key] > 0:
+                raise ValueError(f"system/ektValidation: {key} = {out[key]:g} must be > 0")
+    return out

@@ -51,70 +51,10 @@ Command line (``ektfoam wellposedness-experiment``):
 
 from __future__ import annotations
 
-from .analysis import GrowthFit, History, Mode, analyse_case, cell_grid, dominant_mode, growth_rate, read_history
-from .case import (
-    BARKER_GRAY,
-    LOW_I_KEY,
-    TUTORIAL,
-    BaseState,
-    Experiment,
-    Material,
-    base_state,
-    grid_noise,
-    perturb_case,
-    read_experiment,
-    read_material,
-    setup_case,
-    stream_function_perturbation,
-)
-from .experiment import (
-    TIMESTEP_CHECK,
-    RunSpec,
-    check_plan,
-    cpp_has_low_I_regularisation,
-    default_plan,
-    prepare_run,
-    results_table,
-    run_case,
-    run_experiment,
-    timestep_plan,
-)
-from .plots import plot_amplitude, plot_fields, plot_rates, plot_timestep
+from . import analysis, case, experiment, plots
+from .analysis import *  # noqa: F403 - the public names of each module, listed once in its __all__
+from .case import *  # noqa: F403
+from .experiment import *  # noqa: F403
+from .plots import *  # noqa: F403
 
-__all__ = [
-    "TUTORIAL",
-    "LOW_I_KEY",
-    "BARKER_GRAY",
-    "Experiment",
-    "read_experiment",
-    "Material",
-    "read_material",
-    "BaseState",
-    "base_state",
-    "stream_function_perturbation",
-    "grid_noise",
-    "setup_case",
-    "perturb_case",
-    "History",
-    "read_history",
-    "GrowthFit",
-    "growth_rate",
-    "cell_grid",
-    "Mode",
-    "dominant_mode",
-    "analyse_case",
-    "plot_amplitude",
-    "plot_rates",
-    "plot_fields",
-    "plot_timestep",
-    "cpp_has_low_I_regularisation",
-    "RunSpec",
-    "default_plan",
-    "TIMESTEP_CHECK",
-    "timestep_plan",
-    "check_plan",
-    "prepare_run",
-    "run_case",
-    "run_experiment",
-    "results_table",
-]
+__all__ = [*case.__all__, *analysis.__all__, *plots.__all__, *experiment.__all__]

@@ -12,7 +12,7 @@ under test:
 - raw EKT (C = 0.125 > 0 at I_theta = 0.0196): the perturbation grows, and the wave that
   grows has the orientation of the fastest short wave of the linearised equations
   (s = sin 2 phi = 0.202; the growth factor is checked against an independent eigenvalue
-  computation in test_wellposedness_experiment_analysis.py); it is the longest wave along
+  computation in tests/python/studies/test_wellposedness_experiment_analysis.py); it is the longest wave along
   the slope the domain holds (p = 1);
   the wavelength, in cells, is the one a second-order scheme lets grow fastest (an estimate);
 - Barker-Gray branch (C < 0): the same perturbation decays.

@@ -6,12 +6,33 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-#: kind keyword in system/ektValidation -> module under ektfoam.validation
+#: kind keyword in system/ektValidation -> module with ``validate(case, spec, outdir)``: the
+#: tutorials' kinds; other modules add theirs with :func:`register_kind` (docs/architecture.md)
 KINDS: dict[str, str] = {
     "planeShear": "ektfoam.validation.plane_shear",
     "inclinedPlane": "ektfoam.validation.inclined_plane",
     "columnCollapse": "ektfoam.validation.column_collapse",
 }
+
+
+def register_kind(kind: str, module: str) -> None:
+    """Make ``kind`` (the ``kind`` keyword of ``system/ektValidation``) validated by ``module``.
+
+    ``module`` (an importable name, usually the caller's ``__name__``) must define
+    ``validate(case, spec, outdir) -> list[Check]``. A kind can be registered again only with
+    the same module.
+
+    Raises
+    ------
+    ValueError
+        ``kind`` is not a non-empty word, or is already validated by another module.
+    """
+    if not (isinstance(kind, str) and kind.isidentifier()):
+        raise ValueError(f"validation kind {kind!r} must be a non-empty word (letters, digits, _)")
+    known = KINDS.get(kind)
+    if known is not None and known != module:
+        raise ValueError(f"validation kind {kind!r} is already validated by {known}")
+    KINDS[kind] = module
 
 
 def read_spec(case: str | Path) -> dict[str, Any]:

@@ -25,7 +25,7 @@ from ektfoam.cli import main as ektfoam_main
 from ektfoam.studies import wellposedness as wpe
 from ektfoam.wellposedness import criterion, growth_factor, regularisation, second_order_estimate, short_wave_growth
 
-TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "wellPosedness"
+TUTORIAL = Path(__file__).resolve().parents[3] / "tutorials" / "wellPosedness"
 
 
 def linearised_rates(mu: float, n: float, phi: float, k: float = 1e3) -> np.ndarray:

@@ -293,6 +293,64 @@ Foam::word Foam::ektIO::getWordOrDefault
 }
 
 
+Foam::word Foam::ektIO::getSelector
+(
+    const dictionary& dict,
+    const word& key,
+    const wordList& names,
+    const string& meaning
+)
+{
+    // The messages of getEnum, for a list of registered names
+    const wordList legal(names);
+    if (!find(dict, key))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Missing required entry '" << key << "' (" << meaning.c_str()
+            << ", one of " << flatOutput(legal) << ")" << nl
+            << "    in dictionary " << dict.name() << nl
+            << exit(FatalIOError);
+    }
+    const word value(dict.get<word>(key, keyType::LITERAL));
+    if (!legal.found(value))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' (" << meaning.c_str() << ") = " << value
+            << " is not legal: legal " << key << " is one of "
+            << flatOutput(legal) << nl
+            << "    in dictionary " << dict.name() << nl
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+Foam::HashTable<Foam::wordList>& Foam::ektIO::keywordTable(const word& family)
+{
+    static HashTable<HashTable<wordList>> tables;
+    return tables(family);
+}
+
+
+const Foam::wordList& Foam::ektIO::registeredKeywords
+(
+    const word& family,
+    const word& typeName
+)
+{
+    const HashTable<wordList>& table = keywordTable(family);
+    const auto iter = table.cfind(typeName);
+    if (!iter.found())
+    {
+        FatalErrorInFunction
+            << "The " << family << " " << typeName << " registered no"
+            << " keywords (its ektIO::addKeywords line is missing)"
+            << exit(FatalError);
+    }
+    return iter.val();
+}
+
+
 void Foam::ektIO::checkKeywords
 (
     const dictionary& dict,

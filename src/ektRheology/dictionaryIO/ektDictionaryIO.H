@@ -45,6 +45,13 @@ Description
     checkKeywords() compares the keys of a dictionary with a set of legal
     keys and fails on any other (a misspelt keyword must never be ignored).
 
+    The run-time selectable parts (mu(I) laws, regularisations) register
+    the keywords each of them reads in one registry, by family ("law",
+    "regularisation") and type name (addKeywords, at static-initialisation
+    time), so that the viscosity model knows the legal keywords without a
+    switch over the types, and a type added in a user's library brings its
+    own.  getSelector() reads the word that selects a type of a family.
+
 SourceFiles
     ektDictionaryIO.C
 
@@ -209,6 +216,34 @@ EnumType getEnum
     }
     return names.get(value);
 }
+
+//- Read the word selecting a run-time type: FatalIOError naming the key,
+//- the value and the legal names if it is missing or not one of names
+word getSelector
+(
+    const dictionary& dict,
+    const word& key,
+    const wordList& names,
+    const string& meaning
+);
+
+//- The keywords each registered type reads, by type name, of one family
+//- ("law", "regularisation"; a function-local static: safe against the
+//- static-initialisation order)
+HashTable<wordList>& keywordTable(const word& family);
+
+//- The keywords type typeName of family reads (FatalError if it
+//- registered none)
+const wordList& registeredKeywords(const word& family, const word& typeName);
+
+//- Registers the keywords of one type at static-initialisation time
+struct addKeywords
+{
+    addKeywords(const word& family, const word& typeName, const wordList& keys)
+    {
+        keywordTable(family).set(typeName, keys);
+    }
+};
 
 //- FatalIOError (listing the legal keys) if dict has keys outside legal
 void checkKeywords

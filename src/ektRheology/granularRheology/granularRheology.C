@@ -98,6 +98,162 @@ Foam::granularRheology::granularRheology(const dictionary& viscosityProperties)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::wordList Foam::granularRheology::coreKeywords()
+{
+    return wordList
+    ({
+        "d", "rho_p", "rho", "law", "pressure", "pMin", "regularisation",
+        "writeFields"
+    });
+}
+
+
+void Foam::granularRheology::readSelectors
+(
+    const dictionary& coeffs,
+    word& lawName,
+    word& regName
+) const
+{
+    lawName = muILaw::readName(coeffs);
+    regName = granularRegularisation::readName(coeffs);
+    const muILaws::lowIBarkerGray::lowIType lowI =
+        muILaws::lowIBarkerGray::readType(coeffs);
+
+    wordHashSet legal(coreKeywords());
+    legal.insert(muILaw::keywords(lawName));
+    legal.insert(granularRegularisation::keywords(regName));
+    legal.insert(muILaws::lowIBarkerGray::keywords(lowI));
+    ektIO::checkKeywords
+    (
+        coeffs,
+        legal,
+        "law " + lawName + ", regularisation " + regName
+      + ", lowIRegularisation "
+      + muILaws::lowIBarkerGray::lowITypeNames[lowI]
+    );
+}
+
+
+Foam::scalar Foam::granularRheology::readBulkDensity
+(
+    const dictionary& viscosityProperties,
+    const dictionary& coeffs
+)
+{
+    const string rhoMeaning("bulk density [kg/m3]");
+    const entry* rhoOwn = ektIO::find(coeffs, "rho");
+    const entry* rhoParent = ektIO::find(viscosityProperties, "rho");
+
+    if (!rhoOwn && !rhoParent)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Missing required entry 'rho' (bulk density [kg/m3], legal"
+            << " 0 < rho): give it in " << coeffsName << ", or in the"
+            << " enclosing dictionary (the phase dictionary of interFoam)"
+            << nl << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+    if (!rhoOwn)
+    {
+        return ektIO::readScalarEntry
+        (
+            viscosityProperties,
+            *rhoParent,
+            dimDensity,
+            ektIO::range::gt(0),
+            rhoMeaning
+        );
+    }
+
+    const scalar rho = ektIO::readScalarEntry
+    (
+        coeffs, *rhoOwn, dimDensity, ektIO::range::gt(0), rhoMeaning
+    );
+    if (rhoParent)
+    {
+        // Two densities that differ would make p_Pa and nu disagree
+        const scalar rhoP2 = ektIO::readScalarEntry
+        (
+            viscosityProperties,
+            *rhoParent,
+            dimDensity,
+            ektIO::range::gt(0),
+            rhoMeaning
+        );
+        if (std::abs(rho - rhoP2) > 1e-12*rhoP2)
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Entry 'rho' = " << ektIO::num(rho).c_str() << " of "
+                << coeffsName
+                << " differs from the enclosing dictionary's 'rho' = "
+                << ektIO::num(rhoP2).c_str() << " ("
+                << viscosityProperties.name()
+                << "): ambiguous bulk density; give it once (in"
+                << " interFoam the phase's rho is used when "
+                << coeffsName << " has none)" << nl
+                << exit(FatalIOError);
+        }
+    }
+    return rho;
+}
+
+
+Foam::FixedList<bool, Foam::granularRheology::nOutputFields>
+Foam::granularRheology::readWriteFields(const dictionary& coeffs)
+{
+    FixedList<bool, nOutputFields> write(false);
+    if (ektIO::find(coeffs, "writeFields"))
+    {
+        const wordList names(coeffs.get<wordList>("writeFields"));
+        for (const word& n : names)
+        {
+            if (!outputFieldNames.found(n))
+            {
+                FatalIOErrorInFunction(coeffs)
+                    << "Unknown field '" << n << "' in entry 'writeFields'"
+                    << nl << nl << "Valid fields: "
+                    << flatOutput(outputFieldNames.sortedToc())
+                    << " (written as " << flatOutput(outputFieldFileNames)
+                    << ")" << nl
+                    << "    in dictionary " << coeffs.name() << nl
+                    << exit(FatalIOError);
+            }
+            write[outputFieldNames.get(n)] = true;
+        }
+    }
+    return write;
+}
+
+
+void Foam::granularRheology::checkWriteFields
+(
+    const dictionary& coeffs,
+    const FixedList<bool, nOutputFields>& write,
+    const muILaw& law
+)
+{
+    if (write[fieldAlpha] && !law.hasAlpha())
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "writeFields (alpha): the law " << law.lawName() << " defines"
+            << " no volume fraction; remove alpha from writeFields or use a"
+            << " law that has one (EKTdirect, EKTtable)" << nl
+            << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+    if (write[fieldL] && !law.hasCorrelationLength())
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "writeFields (L): the law " << law.lawName() << " defines no"
+            << " correlation length; remove L from writeFields or use a"
+            << " law that has one (EKTdirect, EKTtable)" << nl
+            << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+}
+
+
 void Foam::granularRheology::read(const dictionary& viscosityProperties)
 {
     if (!viscosityProperties.isDict(coeffsName))
@@ -110,46 +266,8 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
     }
     const dictionary& coeffs = viscosityProperties.subDict(coeffsName);
 
-    // The law and regularisation names come first: they decide which
-    // keywords are legal
-    OStringStream lawMeaning;
-    lawMeaning << "the mu(I) curve, one of " << flatOutput(muILaw::names());
-    const word lawName(ektIO::getWord(coeffs, "law", lawMeaning.str()));
-    if (!muILaw::names().found(lawName))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "Unknown law " << lawName << " (entry 'law')" << nl << nl
-            << "Valid laws: " << flatOutput(muILaw::names()) << nl
-            << "    in dictionary " << coeffs.name() << nl
-            << exit(FatalIOError);
-    }
-    const granularRegularisation::type regType = ektIO::getEnum
-    (
-        coeffs,
-        "regularisation",
-        granularRegularisation::typeNames,
-        "the regularisation of gammaDot -> 0"
-    );
-    const muILaws::lowIBarkerGray::lowIType lowI =
-        muILaws::lowIBarkerGray::readType(coeffs);
-
-    wordHashSet legal
-    ({
-        "law", "regularisation", "d", "rho_p", "rho", "pressure", "pMin",
-        "writeFields"
-    });
-    legal.insert(muILaw::keywords(lawName));
-    legal.insert(granularRegularisation::keywords(regType));
-    legal.insert(muILaws::lowIBarkerGray::keywords(lowI));
-    ektIO::checkKeywords
-    (
-        coeffs,
-        legal,
-        "law " + lawName + ", regularisation "
-      + granularRegularisation::typeNames[regType]
-      + ", lowIRegularisation "
-      + muILaws::lowIBarkerGray::lowITypeNames[lowI]
-    );
+    word lawName, regName;
+    readSelectors(coeffs, lawName, regName);
 
     // Grains and bulk
     const scalar d = ektIO::getScalar
@@ -164,61 +282,7 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
         ektIO::range::gt(0),
         "grain material density [kg/m3]"
     );
-
-    const string rhoMeaning("bulk density [kg/m3]");
-    const entry* rhoOwn = ektIO::find(coeffs, "rho");
-    const entry* rhoParent = ektIO::find(viscosityProperties, "rho");
-    scalar rho = 0;
-    if (rhoOwn)
-    {
-        rho = ektIO::readScalarEntry
-        (
-            coeffs, *rhoOwn, dimDensity, ektIO::range::gt(0), rhoMeaning
-        );
-        if (rhoParent)
-        {
-            const scalar rhoP2 = ektIO::readScalarEntry
-            (
-                viscosityProperties,
-                *rhoParent,
-                dimDensity,
-                ektIO::range::gt(0),
-                rhoMeaning
-            );
-            if (std::abs(rho - rhoP2) > 1e-12*rhoP2)
-            {
-                FatalIOErrorInFunction(coeffs)
-                    << "Entry 'rho' = " << ektIO::num(rho).c_str() << " of " << coeffsName
-                    << " differs from the enclosing dictionary's 'rho' = "
-                    << ektIO::num(rhoP2).c_str() << " ("
-                    << viscosityProperties.name()
-                    << "): ambiguous bulk density; give it once (in"
-                    << " interFoam the phase's rho is used when "
-                    << coeffsName << " has none)" << nl
-                    << exit(FatalIOError);
-            }
-        }
-    }
-    else if (rhoParent)
-    {
-        rho = ektIO::readScalarEntry
-        (
-            viscosityProperties,
-            *rhoParent,
-            dimDensity,
-            ektIO::range::gt(0),
-            rhoMeaning
-        );
-    }
-    else
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "Missing required entry 'rho' (bulk density [kg/m3], legal"
-            << " 0 < rho): give it in " << coeffsName << ", or in the"
-            << " enclosing dictionary (the phase dictionary of interFoam)"
-            << nl << "    in dictionary " << coeffs.name() << nl
-            << exit(FatalIOError);
-    }
+    const scalar rho = readBulkDensity(viscosityProperties, coeffs);
 
     // Pressure
     const scalar pMin = ektIO::getScalarOrDefault
@@ -232,52 +296,20 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
     );
     const word pName(ektIO::getWordOrDefault(coeffs, "pressure", "p"));
 
-    // Optional output
-    FixedList<bool, nOutputFields> write(false);
-    if (ektIO::find(coeffs, "writeFields"))
-    {
-        const wordList names(coeffs.get<wordList>("writeFields"));
-        for (const word& n : names)
-        {
-            if (!outputFieldNames.found(n))
-            {
-                FatalIOErrorInFunction(coeffs)
-                    << "Unknown field '" << n << "' in entry 'writeFields'"
-                    << nl << nl << "Valid fields: " << flatOutput(outputFieldNames.sortedToc())
-                    << " (written as " << flatOutput(outputFieldFileNames) << ")" << nl
-                    << "    in dictionary " << coeffs.name() << nl
-                    << exit(FatalIOError);
-            }
-            write[outputFieldNames.get(n)] = true;
-        }
-    }
+    // Optional output: the names now, whether the law defines them below
+    const FixedList<bool, nOutputFields> write(readWriteFields(coeffs));
 
-    // The law and the regularisation (each reads and checks its keywords)
-    // (lowIRegularisation BarkerGray wraps the law in the low-I branch)
+    // The law and the regularisation (each reads and checks its keywords;
+    // lowIRegularisation BarkerGray wraps the law in the low-I branch)
     autoPtr<muILaw> law
     (
-        muILaws::lowIBarkerGray::New(coeffs, muILaw::New(coeffs))
+        muILaws::lowIBarkerGray::New(coeffs, muILaw::New(lawName, coeffs))
     );
-    granularRegularisation reg(coeffs);
-
-    if (write[fieldAlpha] && !law->hasAlpha())
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "writeFields (alpha): the law " << lawName << " defines no"
-            << " volume fraction; remove alpha from writeFields or use a"
-            << " law that has one (EKTdirect, EKTtable)" << nl
-            << "    in dictionary " << coeffs.name() << nl
-            << exit(FatalIOError);
-    }
-    if (write[fieldL] && !law->hasCorrelationLength())
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "writeFields (L): the law " << lawName << " defines no"
-            << " correlation length; remove L from writeFields or use a"
-            << " law that has one (EKTdirect, EKTtable)" << nl
-            << "    in dictionary " << coeffs.name() << nl
-            << exit(FatalIOError);
-    }
+    autoPtr<granularRegularisation> reg
+    (
+        granularRegularisation::New(regName, coeffs)
+    );
+    checkWriteFields(coeffs, write, *law);
 
     // All checked: commit
     coeffs_ = coeffs;
@@ -287,12 +319,11 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
     pMin_ = pMin;
     pName_ = pName;
     law_ = std::move(law);
-    reg_ = reg;
-    muRest_ =
-        (lowI == muILaws::lowIBarkerGray::lowIType::BarkerGray)
-      ? law_->mu(std::numeric_limits<scalar>::min())
-      : 0;
+    reg_ = std::move(reg);
     write_ = write;
+    // mu(0) = 0 of the low-I branch: keep the stress of a cell at rest
+    muRest_ =
+        lowIBranch() ? law_->mu(std::numeric_limits<scalar>::min()) : 0;
 }
 
 
@@ -333,7 +364,7 @@ void Foam::granularRheology::evaluate
     {
         nu[i] = max(mu[i], muRest_)*pPa[i]*rRho;
     }
-    reg_.nu(nu, gammaDot, nu, nCap, nFloor);
+    reg_->nu(nu, gammaDot, nu, nCap, nFloor);
 }
 
 
@@ -382,7 +413,7 @@ void Foam::granularRheology::writeInfo(Ostream& os) const
     os  << "    law ";
     law_->writeInfo(os);
     os  << nl << "    ";
-    reg_.writeInfo(os);
+    reg_->writeInfo(os);
     os  << nl << "    d " << d_ << " m, rho_p " << rhoP_ << " kg/m3, rho "
         << rho_ << " kg/m3, pMin " << pMin_ << " Pa, pressure " << pName_
         << nl << "    writeFields (";

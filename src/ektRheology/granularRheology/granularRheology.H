@@ -66,6 +66,7 @@ SourceFiles
 #include "muILaw.H"
 #include "lowIBarkerGray.H"
 #include "granularRegularisation.H"
+#include "autoPtr.H"
 #include "Enum.H"
 #include "FixedList.H"
 
@@ -138,13 +139,52 @@ private:
         scalar muRest_;
 
         //- The regularisation
-        granularRegularisation reg_;
+        autoPtr<granularRegularisation> reg_;
 
         //- Which optional fields are written
         FixedList<bool, nOutputFields> write_;
 
 
+    // Private Member Functions
+
+        //- The law, regularisation and low-I names (they decide which
+        //- keywords are legal), then any keyword outside those refused
+        void readSelectors
+        (
+            const dictionary& coeffs,
+            word& lawName,
+            word& regName
+        ) const;
+
+        //- The bulk density: from coeffs or the enclosing dictionary
+        //- (interFoam's phase), once, and equal if given in both
+        static scalar readBulkDensity
+        (
+            const dictionary& viscosityProperties,
+            const dictionary& coeffs
+        );
+
+        //- The fields listed in writeFields (FatalIOError on an unknown one)
+        static FixedList<bool, nOutputFields> readWriteFields
+        (
+            const dictionary& coeffs
+        );
+
+        //- FatalIOError for a listed field the law does not define
+        static void checkWriteFields
+        (
+            const dictionary& coeffs,
+            const FixedList<bool, nOutputFields>& write,
+            const muILaw& law
+        );
+
+
 public:
+
+    //- The keywords granularRheology itself reads (the laws and the
+    //- regularisations add theirs)
+    static wordList coreKeywords();
+
 
     // Constructors
 
@@ -215,7 +255,7 @@ public:
 
             const granularRegularisation& regularisation() const
             {
-                return reg_;
+                return *reg_;
             }
 
             bool writes(const outputField f) const

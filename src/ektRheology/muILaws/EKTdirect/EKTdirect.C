@@ -65,18 +65,14 @@ Foam::ektTheory Foam::muILaws::EKTdirect::readTheory(const dictionary& coeffs)
         "interparticle friction [-]"
     );
 
-    const scalar e = ektTheory::effectiveRestitution(e_n, mu_p);
-    if (!(e > 0 && e < 1))
+    // The relation between them: the theory's own check, as an IO error
+    const string why(ektTheory::checkParameters(e_n, mu_p));
+    if (!why.empty())
     {
         FatalIOErrorInFunction(coeffs)
             << "Entries 'e_n' = " << ektIO::num(e_n).c_str()
-            << " and 'mu_p' = " << ektIO::num(mu_p).c_str()
-            << " give the effective restitution"
-            << " e = e_n - 1.5 mu_p exp(-3 mu_p) = " << ektIO::num(e).c_str()
-            << ", out of range: legal 0 < e < 1." << nl
-            << "    e = 1 (e_n = 1, mu_p = 0) has no dissipation and no"
-            << " steady shear; e <= 0 happens for e_n <= 0.184 near"
-            << " mu_p = 1/3" << nl
+            << " and 'mu_p' = " << ektIO::num(mu_p).c_str() << ": "
+            << why.c_str() << nl
             << "    in dictionary " << coeffs.name() << nl
             << exit(FatalIOError);
     }

@@ -35,12 +35,12 @@ Description
     the rounding of ln I.
 
     \verbatim
-        mu(I)    = A (R/W(nu(I)))^(1/2)    stress ratio, mu_s at I = 0,
+        mu(I)    = A (R/B(nu(I)))^(1/2)    stress ratio, mu_s at I = 0,
                                            mu_inf = A R^(1/2) for I >= I(0.49)
         alpha(I) = nu(I)                   volume fraction, nu_s at I = 0
-        L(I)     = W(nu(I))                correlation length / d
+        L(I)     = B(nu(I))                correlation length / d
     \endverbatim
-    with the constants and W of ektTheory.  Above I(0.4) the dense-limit
+    with the constants and the bracket B of ektTheory (docs/theory.md).  Above I(0.4) the dense-limit
     formulas are continued (mu = mu_inf, nu ~ 1/I): an extrapolation.
 
 Usage
@@ -107,7 +107,8 @@ public:
     // Static Member Functions
 
         //- Read e_n and mu_p (range-checked, with the effective restitution)
-        //- and construct the theory
+        //- and construct the theory: the one reader of the material of
+        //- every EKT law
         static ektTheory readTheory(const dictionary& coeffs);
 
 
@@ -118,9 +119,9 @@ public:
     // Member Functions
 
         //- The theory
-        const ektTheory& theory() const
+        virtual const ektTheory* theory() const
         {
-            return theory_;
+            return &theory_;
         }
 
         virtual const word& lawName() const

@@ -98,15 +98,14 @@ namespace
 
         logHermiteTable::segment sg(a, b, nodes);
 
-        // Check grid: 11 points per interval (t = k/12) plus the ends
+        // The check grid of docs/tables.md, plus the ends
         scalar eMu = 0;
         scalar eAlpha = 0;
         for (label j = 0; j < n; ++j)
         {
-            const scalar sj = a + j*sg.h;
-            for (label k = 1; k <= 11; ++k)
+            for (label k = 1; k <= logHermiteTable::nCheckPoints; ++k)
             {
-                const scalar s = sj + (k/12.0)*sg.h;
+                const scalar s = logHermiteTable::checkPoint(sg, j, k);
                 const ektTheory::state st(theory.evaluate(std::exp(s)));
                 scalar mu, alpha;
                 logHermiteTable::interpolate(sg, s, mu, &alpha);

@@ -42,8 +42,8 @@ Description
     - cubic Hermite interpolation in s, O(1) index;
     - per segment the fewest nodes (doubling, then bisection on the node
       count) whose max relative error in mu and in alpha, measured against
-      direct evaluation on a check grid of 11 points per interval
-      (t = k/12) plus the segment ends, is <= tolerance.  The measured
+      direct evaluation on the check grid of logHermiteTable (11 points
+      per interval, t = k/12) plus the segment ends, is <= tolerance.  The measured
       errors are printed at start-up and by ektEval; a tolerance that
       cannot be met with 2^20 intervals is a fatal error.
 
@@ -131,12 +131,6 @@ public:
 
 
     // Member Functions
-
-        //- The theory the table is built from
-        const ektTheory& theory() const
-        {
-            return theory_();
-        }
 
         virtual const word& lawName() const
         {

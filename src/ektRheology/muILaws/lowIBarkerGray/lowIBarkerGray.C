@@ -28,12 +28,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "lowIBarkerGray.H"
-#include "EKTdirect.H"
-#include "EKTtable.H"
-#include "tableFile.H"
 #include "ektTheory.H"
 #include "ektDictionaryIO.H"
-#include "typeInfo.H"
 #include "OStringStream.H"
 
 #include <algorithm>
@@ -69,13 +65,15 @@ namespace
 {
     using namespace Foam;
 
-    //- Bisection in ln I between lo (pred false) and hi (pred true) down to
-    //- adjacent doubles; returns the end where pred is true
+    //- Bisection in ln I of the interval [lo, hi] with pred(lo) false and
+    //- pred(hi) true, down to adjacent doubles: on return lo is the last
+    //- point found where pred is false, hi the first where it is true
     template<class Pred>
-    scalar bisectLnI(scalar lo, scalar hi, const Pred& pred)
+    void bisectLnI(scalar& lo, scalar& hi, const Pred& pred)
     {
         for (label iter = 0; iter < 200; ++iter)
         {
+            // The geometric mean, without overflow of lo*hi
             const scalar mid = std::sqrt(lo)*std::sqrt(hi);
             if (!(mid > lo && mid < hi))
             {
@@ -90,30 +88,6 @@ namespace
                 lo = mid;
             }
         }
-        return hi;
-    }
-
-    //- Same, returning the end where pred is false
-    template<class Pred>
-    scalar bisectLnILow(scalar lo, scalar hi, const Pred& pred)
-    {
-        for (label iter = 0; iter < 200; ++iter)
-        {
-            const scalar mid = std::sqrt(lo)*std::sqrt(hi);
-            if (!(mid > lo && mid < hi))
-            {
-                break;
-            }
-            if (pred(mid))
-            {
-                hi = mid;
-            }
-            else
-            {
-                lo = mid;
-            }
-        }
-        return lo;
     }
 
     //- Upper end of the searches: just below I_freeze, safely on the dense
@@ -146,17 +120,14 @@ namespace
 void Foam::muILaws::lowIBarkerGray::checkBase(const dictionary& coeffs) const
 {
     const muILaw& b = *base_;
-    const bool ekt =
-        isA<EKTdirect>(b)
-     || isA<EKTtable>(b)
-     || (isA<tableFile>(b) && b.hasCorrelationLength());
+    const bool ekt = (b.theory() != nullptr);
 
     if (!ekt)
     {
         FatalIOErrorInFunction(coeffs)
             << "Entry 'lowIRegularisation' = BarkerGray is not legal with law "
             << b.lawName()
-            << (isA<tableFile>(b) ? " (a user table, law user in the file)" : "")
+            << (b.hasRange() ? " (a user table, law user in the file)" : "")
             << ": the low-I branch of Barker & Gray (2017) is joined to the"
             << " EKT curve and is valid only with the laws EKTdirect,"
             << " EKTtable and tableFile with an EKT table (law EKT in the"
@@ -218,13 +189,13 @@ void Foam::muILaws::lowIBarkerGray::findNeutral()
             << "): no well-posed point to join the low-I branch to"
             << exit(FatalError);
     }
-    const auto wellPosed = [this](const scalar I) { return baseC(I) <= 0; };
-    INeutral_ = bisectLnI
-    (
-        gridPoint(IMin, IUp, k - 1, n),
-        gridPoint(IMin, IUp, k, n),
-        wellPosed
-    );
+    // The well-posed end of the bracket
+    {
+        scalar lo = gridPoint(IMin, IUp, k - 1, n);
+        scalar hi = gridPoint(IMin, IUp, k, n);
+        bisectLnI(lo, hi, [this](const scalar I) { return baseC(I) <= 0; });
+        INeutral_ = hi;
+    }
 
     // The end of the well-posed range: the next sign change, else I_freeze
     IWellPosedEnd_ = IUp;
@@ -232,14 +203,11 @@ void Foam::muILaws::lowIBarkerGray::findNeutral()
     {
         if (baseC(gridPoint(IMin, IUp, j, n)) > 0)
         {
-            const auto illPosed =
-                [this](const scalar I) { return baseC(I) > 0; };
-            IWellPosedEnd_ = bisectLnILow
-            (
-                max(INeutral_, gridPoint(IMin, IUp, j - 1, n)),
-                gridPoint(IMin, IUp, j, n),
-                illPosed
-            );
+            // The well-posed end of the bracket again: its lower end
+            scalar lo = max(INeutral_, gridPoint(IMin, IUp, j - 1, n));
+            scalar hi = gridPoint(IMin, IUp, j, n);
+            bisectLnI(lo, hi, [this](const scalar I) { return baseC(I) > 0; });
+            IWellPosedEnd_ = lo;
             break;
         }
     }
@@ -266,8 +234,15 @@ Foam::scalar Foam::muILaws::lowIBarkerGray::joinForAlpha(const scalar a) const
         ++k;
     }
     // (ratio at hi = ratioEnd_ <= a: a crossing exists up to k = n)
-    const auto below = [this, a](const scalar I) { return baseRatio(I) <= a; };
-    return bisectLnI(gridPoint(lo, hi, k - 1, n), gridPoint(lo, hi, k, n), below);
+    scalar IBelow = gridPoint(lo, hi, k - 1, n);
+    scalar IAbove = gridPoint(lo, hi, k, n);
+    bisectLnI
+    (
+        IBelow,
+        IAbove,
+        [this, a](const scalar I) { return baseRatio(I) <= a; }
+    );
+    return IAbove;
 }
 
 
@@ -296,8 +271,8 @@ Foam::muILaws::lowIBarkerGray::lowIBarkerGray
 {
     checkBase(coeffs);
 
-    // The theory the law is built from (e_n, mu_p already checked by it)
-    IFreeze_ = EKTdirect::readTheory(coeffs).I_freeze();
+    // The wrapped law's own theory (checkBase: it has one)
+    IFreeze_ = base_->theory()->I_freeze();
 
     findNeutral();
 

@@ -179,7 +179,7 @@ private:
         //- The wrapped (EKT) law
         autoPtr<muILaw> base_;
 
-        //- I_freeze = I(nu = 0.49) of the theory
+        //- I_freeze = I(nu = 0.49) of the wrapped law's theory
         scalar IFreeze_;
 
         //- Neutral point I_N: C > 0 below, C <= 0 at I_N
@@ -210,7 +210,7 @@ private:
 
     // Private Member Functions
 
-        //- FatalIOError unless the wrapped law is an EKT law
+        //- FatalIOError unless the wrapped law is an EKT law (has a theory)
         void checkBase(const dictionary& coeffs) const;
 
         //- C of the wrapped law at I
@@ -315,6 +315,12 @@ public:
             virtual bool hasCorrelationLength() const
             {
                 return base_->hasCorrelationLength();
+            }
+
+            //- The wrapped law's theory
+            virtual const ektTheory* theory() const
+            {
+                return base_->theory();
             }
 
             //- mu(0) = 0 on the branch

@@ -39,14 +39,6 @@ namespace Foam
 }
 
 
-Foam::HashTable<Foam::wordList>& Foam::muILaw::keywordTable()
-{
-    // Function-local static: safe against static-initialisation order
-    static HashTable<wordList> table;
-    return table;
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::muILaw::muILaw(const dictionary&)

@@ -41,9 +41,15 @@ Description
 
     Laws are selected at run time by the keyword \c law of the
     granularMuICoeffs dictionary (see granularMuI).  Each law registers the
-    keywords it reads with addMuILawKeywords, so that the viscosity model
-    can reject any keyword no part of it reads (a misspelt keyword must
-    never be silently ignored).
+    keywords it reads with addMuILawKeywords (in the registry of
+    ektDictionaryIO, family "law"), so that the viscosity model can reject
+    any keyword no part of it reads (a misspelt keyword must never be
+    silently ignored).
+
+    A law built on extended kinetic theory exposes it through theory()
+    (the constants e_n, mu_p, nu_s, I_freeze ...); other laws return
+    nullptr.  Code that needs the theory (the low-I branch, output of L)
+    asks for it instead of testing the law's type.
 
     Evaluation comes in two forms: per value (virtual, used by ektEval and
     tests) and per field, evaluate(I, mu, alpha, L), one virtual call for a
@@ -54,9 +60,11 @@ Description
     asked for; the viscosity model refuses writeFields (alpha) or (L) for
     them at read time.  No law returns NaN.
 
-    Adding a law: derive from muILaw, TypeName("name"), a constructor from
-    (const dictionary& coeffs), addToRunTimeSelectionTable(muILaw, X,
-    dictionary) and addMuILawKeywords(X, (key1)(key2)...) in the .C file.
+    Adding a law (in the library or in a user's library loaded with
+    libs (...)): derive from muILaw, TypeName("name"), a constructor from
+    (const dictionary& coeffs), and in the .C file
+    addToRunTimeSelectionTable(muILaw, X, dictionary) and
+    addMuILawKeywords(X, {"key1", "key2"}).  No switch elsewhere.
 
 SourceFiles
     muILaw.C
@@ -73,11 +81,14 @@ SourceFiles
 #include "HashTable.H"
 #include "HashSet.H"
 #include "autoPtr.H"
+#include "ektDictionaryIO.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
+
+class ektTheory;
 
 /*---------------------------------------------------------------------------*\
                            Class muILaw Declaration
@@ -87,17 +98,13 @@ class muILaw
 {
 public:
 
-    //- Registry of the keywords each law reads, by law name
-    static HashTable<wordList>& keywordTable();
-
-    //- Registers a law's keywords at static-initialisation time
-    struct addKeywords
+    //- The keyword that selects the law, and the family name of the laws
+    //- in the keyword registry (a function: the registry is filled during
+    //- static initialisation)
+    static word keyword()
     {
-        addKeywords(const word& law, const wordList& keys)
-        {
-            keywordTable().set(law, keys);
-        }
-    };
+        return "law";
+    }
 
 
     //- Runtime type information
@@ -132,6 +139,17 @@ public:
 
     // Selectors
 
+        //- The law named by the keyword \c law of coeffs, checked against
+        //- the registered laws (FatalIOError listing them)
+        static word readName(const dictionary& coeffs);
+
+        //- Construct the (checked) law lawName from coeffs
+        static autoPtr<muILaw> New
+        (
+            const word& lawName,
+            const dictionary& coeffs
+        );
+
         //- Select the law named by the keyword \c law of coeffs
         static autoPtr<muILaw> New(const dictionary& coeffs);
 
@@ -162,6 +180,13 @@ public:
 
         //- Stress ratio at I = 0 (the quasi-static, yield value)
         virtual scalar muStatic() const = 0;
+
+        //- The extended kinetic theory the law is built from, nullptr for
+        //- a law that is not (a closed form, a user's table)
+        virtual const ektTheory* theory() const
+        {
+            return nullptr;
+        }
 
 
         // Per value
@@ -229,8 +254,9 @@ public:
 
 //- Register the keywords the law Type reads (a C++11 initializer list)
 #define addMuILawKeywords(Type, ...)                                          \
-    static ::Foam::muILaw::addKeywords add##Type##MuILawKeywords_             \
+    static ::Foam::ektIO::addKeywords add##Type##MuILawKeywords_              \
     (                                                                         \
+        ::Foam::muILaw::keyword(),                                            \
         Type::typeName_(),                                                    \
         ::Foam::wordList(__VA_ARGS__)                                         \
     )

@@ -42,36 +42,53 @@ Foam::wordList Foam::muILaw::names()
 
 const Foam::wordList& Foam::muILaw::keywords(const word& lawName)
 {
-    const auto iter = keywordTable().cfind(lawName);
-    if (!iter.found())
-    {
-        FatalErrorInFunction
-            << "The mu(I) law " << lawName << " registered no keywords"
-            << " (addMuILawKeywords missing in its source)"
-            << exit(FatalError);
-    }
-    return iter.val();
+    return ektIO::registeredKeywords(keyword(), lawName);
 }
 
 
-Foam::autoPtr<Foam::muILaw> Foam::muILaw::New(const dictionary& coeffs)
+Foam::word Foam::muILaw::readName(const dictionary& coeffs)
 {
-    OStringStream legal;
-    legal << "the mu(I) curve, one of " << flatOutput(names());
+    OStringStream meaning;
+    meaning << "the mu(I) curve, one of " << flatOutput(names());
 
-    const word lawType(ektIO::getWord(coeffs, "law", legal.str()));
+    const word lawName(ektIO::getWord(coeffs, keyword(), meaning.str()));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(lawType);
+    if (!dictionaryConstructorTablePtr_->found(lawName))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Unknown law " << lawName << " (entry 'law')" << nl << nl
+            << "Valid laws: " << flatOutput(names()) << nl
+            << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+    return lawName;
+}
+
+
+Foam::autoPtr<Foam::muILaw> Foam::muILaw::New
+(
+    const word& lawName,
+    const dictionary& coeffs
+)
+{
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(lawName);
 
     if (!cstrIter.found())
     {
+        // Only reached with a name that did not come from readName()
         FatalIOErrorInFunction(coeffs)
-            << "Unknown law " << lawType << " (entry 'law')" << nl << nl
+            << "Unknown law " << lawName << nl << nl
             << "Valid laws: " << flatOutput(names()) << nl
             << exit(FatalIOError);
     }
 
     return autoPtr<muILaw>(cstrIter()(coeffs));
+}
+
+
+Foam::autoPtr<Foam::muILaw> Foam::muILaw::New(const dictionary& coeffs)
+{
+    return New(readName(coeffs), coeffs);
 }
 
 

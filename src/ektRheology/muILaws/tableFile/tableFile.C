@@ -48,15 +48,59 @@ namespace muILaws
 }
 
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::label Foam::muILaws::tableFile::formatRevision = 1;
+
+const Foam::word Foam::muILaws::tableFile::interpolation("cubicHermiteLnI");
+
+
+Foam::wordList Foam::muILaws::tableFile::tableLaws()
+{
+    return wordList({"EKT", "user"});
+}
+
+
+Foam::wordList Foam::muILaws::tableFile::abovePolicies()
+{
+    return wordList({"clamp"});
+}
+
+
+Foam::wordList Foam::muILaws::tableFile::headerKeywords()
+{
+    return wordList
+    ({
+        "formatRevision", "interpolation", "law", "tolerance", "belowRange",
+        "aboveRange", "I_min", "I_max", "nNodes", "mu_s", "alpha_s",
+        "nSegments"
+    });
+}
+
+
+Foam::wordList Foam::muILaws::tableFile::optionalKeywords()
+{
+    return wordList({"e_n", "mu_p", "hasAlpha"});
+}
+
+
+Foam::wordList Foam::muILaws::tableFile::ignoredKeywords()
+{
+    return wordList({"generator", "source", "nu_s", "certifiedError"});
+}
+
+
+Foam::wordList Foam::muILaws::tableFile::segmentKeywords()
+{
+    return wordList({"sStart", "sEnd", "mu", "dmu", "alpha", "dalpha"});
+}
+
+
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
 {
     using namespace Foam;
-
-    //- The table format this library reads (python/src/ektfoam/tables/table.py)
-    const label formatRevision = 1;
-    const word interpolationName("cubicHermiteLnI");
 
     //- A required entry of the table file, or a FatalIOError naming it
     const entry& tableEntry
@@ -136,15 +180,8 @@ namespace
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::muILaws::tableFile::load(const dictionary& coeffs)
+Foam::fileName Foam::muILaws::tableFile::locate(const dictionary& coeffs)
 {
-    // The case's material first: a set the theory rejects fails here, whatever the file
-    if (ektIO::find(coeffs, "e_n") || ektIO::find(coeffs, "mu_p"))
-    {
-        theory_.reset(new ektTheory(EKTdirect::readTheory(coeffs)));
-    }
-
-    // The file: case-relative unless absolute; <constant> etc. expanded
     const word key("file");
     if (!ektIO::find(coeffs, key))
     {
@@ -154,27 +191,29 @@ void Foam::muILaws::tableFile::load(const dictionary& coeffs)
             << "    in dictionary " << coeffs.name() << nl
             << exit(FatalIOError);
     }
-    file_ = coeffs.get<fileName>(key, keyType::LITERAL);
-    file_.expand();
-    if (!file_.isAbsolute())
+    // Case-relative unless absolute; <constant> etc. expanded
+    fileName file(coeffs.get<fileName>(key, keyType::LITERAL));
+    file.expand();
+    if (!file.isAbsolute())
     {
         const fileName caseDir(getEnv("FOAM_CASE"));
-        file_ = (caseDir.empty() ? cwd() : caseDir)/file_;
+        file = (caseDir.empty() ? cwd() : caseDir)/file;
     }
-    if (!isFile(file_))
+    if (!isFile(file))
     {
         FatalIOErrorInFunction(coeffs)
-            << "Entry 'file' = " << file_ << ": no such table file."
+            << "Entry 'file' = " << file << ": no such table file."
             << " Write one with: ektfoam table --e-n E --mu-p M"
-            << " --tolerance T --output " << file_ << nl
+            << " --tolerance T --output " << file << nl
             << "    in dictionary " << coeffs.name() << nl
             << exit(FatalIOError);
     }
+    return file;
+}
 
-    IFstream is(file_);
-    const dictionary tab(is);
 
-    // Format
+void Foam::muILaws::tableFile::readHeader(const dictionary& tab)
+{
     const label rev = tab.get<label>
     (
         tableEntry(tab, "formatRevision", file_).keyword(), keyType::LITERAL
@@ -189,16 +228,16 @@ void Foam::muILaws::tableFile::load(const dictionary& coeffs)
     }
     tableEntry(tab, "interpolation", file_);
     const word interp(tab.get<word>("interpolation", keyType::LITERAL));
-    if (interp != interpolationName)
+    if (interp != interpolation)
     {
         FatalIOErrorInFunction(tab)
             << "Table file " << file_ << ": interpolation " << interp
-            << " is not " << interpolationName << nl << exit(FatalIOError);
+            << " is not " << interpolation << nl << exit(FatalIOError);
     }
 
     tableEntry(tab, "law", file_);
     tableLaw_ = tab.get<word>("law", keyType::LITERAL);
-    if (tableLaw_ != "EKT" && tableLaw_ != "user")
+    if (!tableLaws().found(tableLaw_))
     {
         FatalIOErrorInFunction(tab)
             << "Table file " << file_ << ": law " << tableLaw_
@@ -206,8 +245,15 @@ void Foam::muILaws::tableFile::load(const dictionary& coeffs)
     }
     tolerance_ = tableScalar(tab, "tolerance", file_);
     hasAlpha_ = tab.getOrDefault<bool>("hasAlpha", true, keyType::LITERAL);
+}
 
-    // Material: the case's coefficients must be the table's
+
+void Foam::muILaws::tableFile::checkMaterial
+(
+    const dictionary& coeffs,
+    const dictionary& tab
+)
+{
     if (tableLaw_ == "EKT")
     {
         if (!theory_.valid())
@@ -232,23 +278,26 @@ void Foam::muILaws::tableFile::load(const dictionary& coeffs)
                     << exit(FatalIOError);
             }
         }
-    }
-    else
-    {
-        for (const word k : {"e_n", "mu_p"})
-        {
-            if (ektIO::find(coeffs, k))
-            {
-                FatalIOErrorInFunction(coeffs)
-                    << "Entry '" << k << "' is not used: table file " << file_
-                    << " holds a user curve (law user), not an EKT curve"
-                    << nl << "    in dictionary " << coeffs.name() << nl
-                    << exit(FatalIOError);
-            }
-        }
+        return;
     }
 
-    // Policies
+    for (const word k : {"e_n", "mu_p"})
+    {
+        if (ektIO::find(coeffs, k))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Entry '" << k << "' is not used: table file " << file_
+                << " holds a user curve (law user), not an EKT curve"
+                << nl << "    in dictionary " << coeffs.name() << nl
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+Foam::logHermiteTable::belowPolicy
+Foam::muILaws::tableFile::readPolicies(const dictionary& tab) const
+{
     const word below(tab.get<word>
     (
         tableEntry(tab, "belowRange", file_).keyword(), keyType::LITERAL
@@ -265,14 +314,72 @@ void Foam::muILaws::tableFile::load(const dictionary& coeffs)
     (
         tableEntry(tab, "aboveRange", file_).keyword(), keyType::LITERAL
     ));
-    if (above != "clamp")
+    if (!abovePolicies().found(above))
     {
         FatalIOErrorInFunction(tab)
             << "Table file " << file_ << ": aboveRange " << above
             << " is not legal: clamp" << nl << exit(FatalIOError);
     }
+    return logHermiteTable::belowPolicyNames.get(below);
+}
 
-    // Segments
+
+Foam::logHermiteTable::segment Foam::muILaws::tableFile::readSegment
+(
+    const dictionary& sd
+) const
+{
+    const word& name = sd.dictName();
+    const scalar s0 = tableScalar(sd, "sStart", file_);
+    const scalar s1 = tableScalar(sd, "sEnd", file_);
+    if (!(s1 > s0))
+    {
+        FatalIOErrorInFunction(sd)
+            << "Table file " << file_ << ": " << name << " axis sStart "
+            << s0 << " to sEnd " << s1 << " must increase" << nl
+            << exit(FatalIOError);
+    }
+    const scalarList mu(tableList(sd, "mu", -1, file_));
+    const label n = mu.size();
+    const scalarList dmu(tableList(sd, "dmu", n, file_));
+    const scalarList alpha(tableList(sd, "alpha", n, file_));
+    const scalarList dalpha(tableList(sd, "dalpha", n, file_));
+    if (n < 2)
+    {
+        FatalIOErrorInFunction(sd)
+            << "Table file " << file_ << ": " << name << " needs at least"
+            << " 2 nodes, has " << n << nl << exit(FatalIOError);
+    }
+    List<logHermiteTable::node> nodes(n);
+    forAll(nodes, i)
+    {
+        // A curve that is not monotone is not a mu(I) curve
+        if (!(mu[i] > 0) || (i && mu[i] < mu[i - 1]))
+        {
+            FatalIOErrorInFunction(sd)
+                << "Table file " << file_ << ": " << name << " mu[" << i
+                << "] = " << mu[i] << ": mu must be > 0 and"
+                << " non-decreasing in I" << nl << exit(FatalIOError);
+        }
+        if (hasAlpha_ && i && alpha[i] > alpha[i - 1])
+        {
+            FatalIOErrorInFunction(sd)
+                << "Table file " << file_ << ": " << name << " alpha["
+                << i << "] = " << alpha[i] << ": alpha must be"
+                << " non-increasing in I" << nl << exit(FatalIOError);
+        }
+        nodes[i].mu = mu[i];
+        nodes[i].dmu = dmu[i];
+        nodes[i].alpha = alpha[i];
+        nodes[i].dalpha = dalpha[i];
+    }
+    return logHermiteTable::segment(s0, s1, nodes);
+}
+
+
+Foam::List<Foam::logHermiteTable::segment>
+Foam::muILaws::tableFile::readSegments(const dictionary& tab) const
+{
     const label nSeg = tab.get<label>
     (
         tableEntry(tab, "nSegments", file_).keyword(), keyType::LITERAL
@@ -290,56 +397,17 @@ void Foam::muILaws::tableFile::load(const dictionary& coeffs)
         const word name("segment" + Foam::name(k));
         tableEntry(tab, name, file_);
         const dictionary& sd = tab.subDict(name);
-        const scalar s0 = tableScalar(sd, "sStart", file_);
-        const scalar s1 = tableScalar(sd, "sEnd", file_);
-        if (!(s1 > s0))
-        {
-            FatalIOErrorInFunction(sd)
-                << "Table file " << file_ << ": " << name << " axis sStart "
-                << s0 << " to sEnd " << s1 << " must increase" << nl
-                << exit(FatalIOError);
-        }
-        const scalarList mu(tableList(sd, "mu", -1, file_));
-        const label n = mu.size();
-        const scalarList dmu(tableList(sd, "dmu", n, file_));
-        const scalarList alpha(tableList(sd, "alpha", n, file_));
-        const scalarList dalpha(tableList(sd, "dalpha", n, file_));
-        if (n < 2)
-        {
-            FatalIOErrorInFunction(sd)
-                << "Table file " << file_ << ": " << name << " needs at least"
-                << " 2 nodes, has " << n << nl << exit(FatalIOError);
-        }
-        List<logHermiteTable::node> nodes(n);
-        forAll(nodes, i)
-        {
-            if (!(mu[i] > 0) || (i && mu[i] < mu[i - 1]))
-            {
-                FatalIOErrorInFunction(sd)
-                    << "Table file " << file_ << ": " << name << " mu[" << i
-                    << "] = " << mu[i] << ": mu must be > 0 and"
-                    << " non-decreasing in I" << nl << exit(FatalIOError);
-            }
-            if (hasAlpha_ && i && alpha[i] > alpha[i - 1])
-            {
-                FatalIOErrorInFunction(sd)
-                    << "Table file " << file_ << ": " << name << " alpha["
-                    << i << "] = " << alpha[i] << ": alpha must be"
-                    << " non-increasing in I" << nl << exit(FatalIOError);
-            }
-            nodes[i].mu = mu[i];
-            nodes[i].dmu = dmu[i];
-            nodes[i].alpha = alpha[i];
-            nodes[i].dalpha = dalpha[i];
-        }
+        segments[k] = readSegment(sd);
+        const logHermiteTable::segment& sg = segments[k];
         if (k)
         {
+            // Segments share their end nodes
             const logHermiteTable::segment& prev = segments[k - 1];
             if
             (
-                prev.s1 != s0
-             || prev.nodes.last().mu != nodes.first().mu
-             || prev.nodes.last().alpha != nodes.first().alpha
+                prev.s1 != sg.s0
+             || prev.nodes.last().mu != sg.nodes.first().mu
+             || prev.nodes.last().alpha != sg.nodes.first().alpha
             )
             {
                 FatalIOErrorInFunction(sd)
@@ -348,8 +416,7 @@ void Foam::muILaws::tableFile::load(const dictionary& coeffs)
                     << " (axis or values jump)" << nl << exit(FatalIOError);
             }
         }
-        segments[k] = logHermiteTable::segment(s0, s1, nodes);
-        nNodes += n - 1;
+        nNodes += sg.n;
     }
     const label nNodesFile = tab.get<label>
     (
@@ -362,7 +429,18 @@ void Foam::muILaws::tableFile::load(const dictionary& coeffs)
             << " but the segments hold " << nNodes << " nodes (truncated?)"
             << nl << exit(FatalIOError);
     }
+    return segments;
+}
 
+
+void Foam::muILaws::tableFile::checkRange
+(
+    const dictionary& tab,
+    const List<logHermiteTable::segment>& segments,
+    scalar& muS,
+    scalar& alphaS
+) const
+{
     const scalar Imin = std::exp(segments.first().s0);
     const scalar Imax = std::exp(segments.last().s1);
     const scalar ImaxFile = tableScalar(tab, "I_max", file_);
@@ -374,8 +452,8 @@ void Foam::muILaws::tableFile::load(const dictionary& coeffs)
             << ImaxFile << " do not match the axis (" << Imin << ", " << Imax
             << ")" << nl << exit(FatalIOError);
     }
-    const scalar muS = tableScalar(tab, "mu_s", file_);
-    const scalar alphaS = tableScalar(tab, "alpha_s", file_);
+    muS = tableScalar(tab, "mu_s", file_);
+    alphaS = tableScalar(tab, "alpha_s", file_);
     if (!(muS > 0) || !(alphaS > 0) || muS > segments.first().nodes[0].mu)
     {
         FatalIOErrorInFunction(tab)
@@ -383,86 +461,114 @@ void Foam::muILaws::tableFile::load(const dictionary& coeffs)
             << alphaS << " must be > 0 with mu_s <= mu(I_min)" << nl
             << exit(FatalIOError);
     }
+}
 
+
+void Foam::muILaws::tableFile::certify
+(
+    const dictionary& tab,
+    List<logHermiteTable::segment>& segments,
+    const scalar muS,
+    const scalar alphaS
+) const
+{
+    const ektTheory& th = theory_();
+    if (relErr(muS, th.mu_s()) > 1e-12 || relErr(alphaS, th.nu_s()) > 1e-12)
+    {
+        FatalIOErrorInFunction(tab)
+            << "Table file " << file_ << ": mu_s " << muS << ", alpha_s "
+            << alphaS << " are not the theory's (" << th.mu_s() << ", "
+            << th.nu_s() << ") for the case's e_n, mu_p: edited?" << nl
+            << exit(FatalIOError);
+    }
+    scalar eMuMax = 0;
+    scalar eAlphaMax = 0;
+    forAll(segments, k)
+    {
+        logHermiteTable::segment& sg = segments[k];
+        scalar eMu = 0;
+        scalar eAlpha = 0;
+        for (label i = 0; i <= sg.n; ++i)
+        {
+            const scalar s = (i == sg.n) ? sg.s1 : sg.s0 + i*sg.h;
+            const ektTheory::state st(th.evaluate(std::exp(s)));
+            if
+            (
+                relErr(sg.nodes[i].mu, st.mu) > 1e-12
+             || relErr(sg.nodes[i].alpha, st.alpha) > 1e-12
+            )
+            {
+                FatalIOErrorInFunction(tab)
+                    << "Table file " << file_ << ": segment" << k
+                    << " node " << i << " (I = " << std::exp(s)
+                    << ") has mu " << sg.nodes[i].mu << ", alpha "
+                    << sg.nodes[i].alpha << "; the theory gives "
+                    << st.mu << ", " << st.alpha << ": edited?" << nl
+                    << exit(FatalIOError);
+            }
+            if (i == sg.n)
+            {
+                break;
+            }
+            for (label j = 1; j <= logHermiteTable::nCheckPoints; ++j)
+            {
+                const scalar sj = logHermiteTable::checkPoint(sg, i, j);
+                const ektTheory::state sc(th.evaluate(std::exp(sj)));
+                scalar m, a;
+                logHermiteTable::interpolate(sg, sj, m, &a);
+                eMu = max(eMu, relErr(m, sc.mu));
+                eAlpha = max(eAlpha, relErr(a, sc.alpha));
+            }
+        }
+        // The errors measured here, not those the file claims
+        sg.errMu = eMu;
+        sg.errAlpha = eAlpha;
+        eMuMax = max(eMuMax, eMu);
+        eAlphaMax = max(eAlphaMax, eAlpha);
+    }
+    if (eMuMax > tolerance_ || eAlphaMax > tolerance_)
+    {
+        FatalIOErrorInFunction(tab)
+            << "Table file " << file_ << ": re-measured max relative error"
+            << " mu " << eMuMax << ", alpha " << eAlphaMax << " exceeds its"
+            << " tolerance " << tolerance_ << " (slopes edited?)" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::muILaws::tableFile::load(const dictionary& coeffs)
+{
+    // The case's material first: a set the theory rejects fails here,
+    // whatever the file
+    if (ektIO::find(coeffs, "e_n") || ektIO::find(coeffs, "mu_p"))
+    {
+        theory_.reset(new ektTheory(EKTdirect::readTheory(coeffs)));
+    }
+
+    file_ = locate(coeffs);
+    IFstream is(file_);
+    const dictionary tab(is);
+
+    readHeader(tab);
+    checkMaterial(coeffs, tab);
+    const logHermiteTable::belowPolicy below = readPolicies(tab);
+    List<logHermiteTable::segment> segments(readSegments(tab));
+    scalar muS = 0, alphaS = 0;
+    checkRange(tab, segments, muS, alphaS);
 
     // An EKT table must be the theory's: nodes exact, error within tolerance
     if (theory_.valid())
     {
-        const ektTheory& th = theory_();
-        if
-        (
-            relErr(muS, th.mu_s()) > 1e-12
-         || relErr(alphaS, th.nu_s()) > 1e-12
-        )
-        {
-            FatalIOErrorInFunction(tab)
-                << "Table file " << file_ << ": mu_s " << muS << ", alpha_s "
-                << alphaS << " are not the theory's (" << th.mu_s() << ", "
-                << th.nu_s() << ") for the case's e_n, mu_p: edited?" << nl
-                << exit(FatalIOError);
-        }
-        scalar eMuMax = 0;
-        scalar eAlphaMax = 0;
-        forAll(segments, k)
-        {
-            logHermiteTable::segment& sg = segments[k];
-            scalar eMu = 0;
-            scalar eAlpha = 0;
-            for (label i = 0; i <= sg.n; ++i)
-            {
-                const scalar s = (i == sg.n) ? sg.s1 : sg.s0 + i*sg.h;
-                const ektTheory::state st(th.evaluate(std::exp(s)));
-                if
-                (
-                    relErr(sg.nodes[i].mu, st.mu) > 1e-12
-                 || relErr(sg.nodes[i].alpha, st.alpha) > 1e-12
-                )
-                {
-                    FatalIOErrorInFunction(tab)
-                        << "Table file " << file_ << ": segment" << k
-                        << " node " << i << " (I = " << std::exp(s)
-                        << ") has mu " << sg.nodes[i].mu << ", alpha "
-                        << sg.nodes[i].alpha << "; the theory gives "
-                        << st.mu << ", " << st.alpha << ": edited?" << nl
-                        << exit(FatalIOError);
-                }
-                if (i == sg.n)
-                {
-                    break;
-                }
-                // the check grid of docs/tables.md: 11 points per interval
-                for (label j = 1; j <= 11; ++j)
-                {
-                    const scalar sj = sg.s0 + i*sg.h + (j/12.0)*sg.h;
-                    const ektTheory::state sc(th.evaluate(std::exp(sj)));
-                    scalar m, a;
-                    logHermiteTable::interpolate(sg, sj, m, &a);
-                    eMu = max(eMu, relErr(m, sc.mu));
-                    eAlpha = max(eAlpha, relErr(a, sc.alpha));
-                }
-            }
-            // the errors measured here, not those the file claims
-            sg.errMu = eMu;
-            sg.errAlpha = eAlpha;
-            eMuMax = max(eMuMax, eMu);
-            eAlphaMax = max(eAlphaMax, eAlpha);
-        }
-        if (eMuMax > tolerance_ || eAlphaMax > tolerance_)
-        {
-            FatalIOErrorInFunction(tab)
-                << "Table file " << file_ << ": re-measured max relative error"
-                << " mu " << eMuMax << ", alpha " << eAlphaMax << " exceeds its"
-                << " tolerance " << tolerance_ << " (slopes edited?)" << nl
-                << exit(FatalIOError);
-        }
+        certify(tab, segments, muS, alphaS);
     }
 
     table_ = logHermiteTable
     (
         segments,
-        Imin,
-        Imax,
-        logHermiteTable::belowPolicyNames.get(below),
+        std::exp(segments.first().s0),
+        std::exp(segments.last().s1),
+        below,
         muS,
         alphaS
     );

@@ -37,11 +37,12 @@ Description
 
     The file is an OpenFOAM dictionary.  Loading it checks, and fails with
     a FatalIOError naming the file and the entry:
-    - formatRevision (1) and interpolation (cubicHermiteLnI);
+    - formatRevision (1) and interpolation (cubicHermiteLnI), the
+      constants of the format below;
     - law EKT: the case's e_n and mu_p equal the table's (both printed on
       a mismatch), every node equals the C++ theory (1e-12 relative), and
       the table's error, re-measured on the check grid of docs/tables.md
-      (11 points per interval plus the ends) against the C++ theory, is
+      (logHermiteTable::checkPoint: 11 points per interval plus the nodes) against the C++ theory, is
       within the table's tolerance: an edited or foreign table is refused;
     - law user (a user's curve, e.g. DEM data converted from CSV): finite
       values, mu > 0 non-decreasing, alpha non-increasing;
@@ -105,11 +106,81 @@ class tableFile
 
     // Private Member Functions
 
+        //- The table file named by 'file' (case-relative), which must exist
+        static fileName locate(const dictionary& coeffs);
+
+        //- formatRevision, interpolation, law, tolerance, hasAlpha
+        void readHeader(const dictionary& tab);
+
+        //- The case's e_n, mu_p equal the table's (EKT table), or are
+        //- absent (user table)
+        void checkMaterial(const dictionary& coeffs, const dictionary& tab);
+
+        //- belowRange (returned) and aboveRange
+        logHermiteTable::belowPolicy readPolicies(const dictionary& tab) const;
+
+        //- One segment sub-dictionary, its values checked monotone
+        logHermiteTable::segment readSegment(const dictionary& sd) const;
+
+        //- All segments, checked contiguous and against nNodes
+        List<logHermiteTable::segment> readSegments
+        (
+            const dictionary& tab
+        ) const;
+
+        //- I_min, I_max against the axis; mu_s, alpha_s read and checked
+        void checkRange
+        (
+            const dictionary& tab,
+            const List<logHermiteTable::segment>& segments,
+            scalar& muS,
+            scalar& alphaS
+        ) const;
+
+        //- EKT table: mu_s, alpha_s and every node equal to the C++ theory,
+        //- the error re-measured on the check grid within the tolerance
+        //- (stored in the segments)
+        void certify
+        (
+            const dictionary& tab,
+            List<logHermiteTable::segment>& segments,
+            const scalar muS,
+            const scalar alphaS
+        ) const;
+
         //- Read, check and build the table from the file
         void load(const dictionary& coeffs);
 
 
 public:
+
+    // The file format (docs/tables.md; the Python writer is
+    // ektfoam.tables.io, pinned by tests/openfoam/test_table_format_cross.py)
+
+        //- The format revision this library reads
+        static const label formatRevision;
+
+        //- The interpolation keyword's only legal value
+        static const word interpolation;
+
+        //- Legal values of the file's law: EKT user
+        static wordList tableLaws();
+
+        //- Legal values of aboveRange: clamp
+        static wordList abovePolicies();
+
+        //- Required top-level keywords (besides segment0 ...)
+        static wordList headerKeywords();
+
+        //- Optional top-level keywords it reads
+        static wordList optionalKeywords();
+
+        //- Top-level keywords written by Python and not read here
+        static wordList ignoredKeywords();
+
+        //- The keywords of every segment sub-dictionary
+        static wordList segmentKeywords();
+
 
     //- Runtime type information
     TypeName("tableFile");

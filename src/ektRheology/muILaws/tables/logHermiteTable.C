@@ -42,6 +42,9 @@ Foam::logHermiteTable::belowPolicyNames
 });
 
 
+const Foam::label Foam::logHermiteTable::nCheckPoints = 11;
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::logHermiteTable::segment::segment()

@@ -49,6 +49,12 @@ Description
         y   = h00*y0 + h01*y1 + h*(h10*m0 + h11*m1)
     \endverbatim
 
+    Certification (docs/tables.md; Python: ektfoam.tables.build.CHECK_POINTS):
+    a table's error is measured against the exact curve on a check grid of
+    nCheckPoints = 11 points inside every interval, t = j/12 (j = 1..11,
+    t = 1/2 among them), plus the nodes.  checkPoint() is the one statement
+    of that grid for EKTtable (building) and tableFile (re-measuring).
+
     Out of range:
     - I < I_min, policy asymptote: y = y_s + (y(I_min) - y_s)(I/I_min)^2
       with y_s the quasi-static values (mu_s, nu_s) (the theory's I^2 law;
@@ -92,6 +98,9 @@ public:
 
     //- Names of belowPolicy
     static const Enum<belowPolicy> belowPolicyNames;
+
+    //- Interior check points per interval of the certification grid
+    static const label nCheckPoints;
 
     //- Values and s-derivatives (d/d ln I) at a node
     struct node
@@ -227,6 +236,19 @@ public:
                 scalar& mu,
                 scalar* alphaPtr
             );
+
+            //- s of check point j (1 <= j <= nCheckPoints) of interval i
+            static inline scalar checkPoint
+            (
+                const segment& sg,
+                const label i,
+                const label j
+            )
+            {
+                return
+                    (sg.s0 + i*sg.h)
+                  + (scalar(j)/scalar(nCheckPoints + 1))*sg.h;
+            }
 
             //- Its s-derivatives
             static inline void interpolateDerivative

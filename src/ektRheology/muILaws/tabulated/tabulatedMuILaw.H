@@ -109,6 +109,12 @@ public:
             return theory_.valid();
         }
 
+        //- The theory of an EKT table, nullptr for a user's curve
+        virtual const ektTheory* theory() const
+        {
+            return theory_.get();
+        }
+
         virtual bool hasRange() const
         {
             return true;

@@ -120,19 +120,20 @@ void Foam::viscosityModels::granularMuI::createFields()
 }
 
 
-Foam::tmp<Foam::volScalarField>
-Foam::viscosityModels::granularMuI::calcNu() const
+const Foam::volScalarField*
+Foam::viscosityModels::granularMuI::lookupPressure(bool& kinematic) const
 {
     const fvMesh& mesh = U_.mesh();
     const word& pName = rheology_.pressureName();
 
-    // Pressure: looked up now, not at construction (interFoam)
-    // (without it - construction only - pMin in Pa is used everywhere)
+    // Looked up now, not at construction: interFoam builds (and corrects)
+    // the model before p exists; until the time loop runs pMin is used
     const volScalarField* pPtr = mesh.findObject<volScalarField>(pName);
 
-    bool kinematic = false;
+    kinematic = false;
     if (pPtr)
     {
+        // Kinematic [m2/s2] in the single-phase solvers, Pa in interFoam
         const dimensionSet& dims = pPtr->dimensions();
         if (dims == dimPressure)
         {
@@ -164,6 +165,17 @@ Foam::viscosityModels::granularMuI::calcNu() const
             << flatOutput(mesh.sortedNames<volScalarField>()) << nl
             << exit(FatalError);
     }
+    return pPtr;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::viscosityModels::granularMuI::calcNu() const
+{
+    const fvMesh& mesh = U_.mesh();
+
+    bool kinematic = false;
+    const volScalarField* pPtr = lookupPressure(kinematic);
 
     tmp<volScalarField> tgammaDot(strainRate());
     volScalarField& gammaDot = tgammaDot.ref();
@@ -320,20 +332,7 @@ void Foam::viscosityModels::granularMuI::report()
     const label nFloor = returnReduce(nFloor_, sumOp<label>());
 
     Info<< "granularMuI " << name_ << ": " << nCells << " cells, ";
-    switch (rheology_.regularisation().regType())
-    {
-        case granularRegularisation::type::cap:
-            Info<< nCap << " at nuMax, " << nFloor << " at nuMin";
-            break;
-        case granularRegularisation::type::none:
-            Info<< nCap << " at nuLimit (gammaDot = 0)";
-            break;
-        default:
-            Info<< "regularisation "
-                << granularRegularisation::typeNames
-                   [rheology_.regularisation().regType()];
-            break;
-    }
+    rheology_.regularisation().writeCounts(Info, nCap, nFloor);
     if (rheology_.law().hasRange())
     {
         const label nBelow = returnReduce(nBelow_, sumOp<label>());

@@ -254,6 +254,11 @@ protected:
         //- Create (or remove) the optional output fields
         void createFields();
 
+        //- The pressure field (nullptr before the time loop if there is
+        //- none yet) and whether it is kinematic; FatalError for other
+        //- dimensions or a field still missing once the time loop runs
+        const volScalarField* lookupPressure(bool& kinematic) const;
+
         //- Calculate and return the laminar viscosity (fills the optional
         //- fields and the counts)
         tmp<volScalarField> calcNu() const;

@@ -57,6 +57,7 @@ Description
 
 SourceFiles
     granularRheology.C
+    granularMuIKeywords.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -106,6 +107,19 @@ public:
 
     //- Name of the coefficients sub-dictionary
     static const word coeffsName;
+
+    //- One row of the keyword reference of granularMuICoeffs
+    struct keywordDoc
+    {
+        //- The keyword
+        word name;
+        //- What it is, with its unit in brackets
+        string meaning;
+        //- Its legal values
+        string legal;
+        //- Its default, or when it is required
+        string deflt;
+    };
 
 
 private:
@@ -184,6 +198,11 @@ public:
     //- The keywords granularRheology itself reads (the laws and the
     //- regularisations add theirs)
     static wordList coreKeywords();
+
+    //- The keyword reference: every keyword of the model and its built-in
+    //- laws and regularisations, in the order of docs/configuration.md
+    //- (granularMuIKeywords.C; ektEval -keywords prints it)
+    static List<keywordDoc> keywordReference();
 
 
     // Constructors

@@ -67,7 +67,21 @@ Description
             nu [m2/s] regularised as in the solver
     \endverbatim
     With neither option it only reads and checks the dictionary (exit 0
-    when it is legal).  Bad input: a FatalIOError naming the keyword, the
+    when it is legal).
+
+    Two options print facts of the code instead, and read no case:
+    \verbatim
+        -keywords
+            the keyword reference of granularMuICoeffs as the markdown
+            table of docs/configuration.md, then one '#' line per
+            registered law, regularisation and low-I type with the
+            keywords it accepts (tests/openfoam/test_keyword_reference.py)
+        -tableFormat
+            the table-file format constants (revision, interpolation,
+            keyword names, policies, check points per interval), one
+            'name values...' line each (tests/openfoam/
+            test_table_format_cross.py compares them with Python's)
+    \endverbatim  Bad input: a FatalIOError naming the keyword, the
     value and the legal range, exit code 1.
 
 Usage
@@ -75,6 +89,7 @@ Usage
         ektEval [-case DIR] [-dict FILE] [-phase NAME]
                 [-I '(list)' [-derivatives | -wellposedness]]
                 [-state '((p g) ...)' [-kinematic]]
+        ektEval -keywords | -tableFormat
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -87,6 +102,8 @@ Usage
 #include "OStringStream.H"
 #include "IStringStream.H"
 #include "granularRheology.H"
+#include "tableFile.H"
+#include "logHermiteTable.H"
 
 #include <cstdio>
 
@@ -125,6 +142,89 @@ namespace
         {
             std::printf("# %s\n", line.c_str());
         }
+    }
+
+    //- "a b c"
+    std::string joined(const UList<word>& names)
+    {
+        std::string s;
+        forAll(names, i)
+        {
+            s += (i ? " " : "") + names[i];
+        }
+        return s;
+    }
+
+    //- The keyword reference, then the keywords each registered part
+    //- accepts
+    void printKeywords()
+    {
+        std::printf("| keyword | meaning [unit] | legal | default |\n");
+        std::printf("|---|---|---|---|\n");
+        for (const granularRheology::keywordDoc& row
+              : granularRheology::keywordReference())
+        {
+            std::printf
+            (
+                "| `%s` | %s | %s | %s |\n",
+                row.name.c_str(), row.meaning.c_str(), row.legal.c_str(),
+                row.deflt.c_str()
+            );
+        }
+        std::printf
+        (
+            "# core: %s\n", joined(granularRheology::coreKeywords()).c_str()
+        );
+        for (const word& law : muILaw::names())
+        {
+            std::printf
+            (
+                "# law %s: %s\n",
+                law.c_str(), joined(muILaw::keywords(law)).c_str()
+            );
+        }
+        for (const word& reg : granularRegularisation::names())
+        {
+            std::printf
+            (
+                "# regularisation %s: %s\n",
+                reg.c_str(),
+                joined(granularRegularisation::keywords(reg)).c_str()
+            );
+        }
+        typedef muILaws::lowIBarkerGray bgType;
+        for (const word& t : bgType::lowITypeNames.sortedToc())
+        {
+            std::printf
+            (
+                "# lowIRegularisation %s: %s\n",
+                t.c_str(),
+                joined(bgType::keywords(bgType::lowITypeNames.get(t))).c_str()
+            );
+        }
+    }
+
+    //- The constants of the table-file format
+    void printTableFormat()
+    {
+        typedef muILaws::tableFile tf;
+        std::printf("formatRevision %d\n", int(tf::formatRevision));
+        std::printf("interpolation %s\n", tf::interpolation.c_str());
+        std::printf("law %s\n", joined(tf::tableLaws()).c_str());
+        std::printf
+        (
+            "belowRange %s\n",
+            joined(logHermiteTable::belowPolicyNames.sortedToc()).c_str()
+        );
+        std::printf("aboveRange %s\n", joined(tf::abovePolicies()).c_str());
+        std::printf
+        (
+            "checkPointsPerInterval %d\n", int(logHermiteTable::nCheckPoints)
+        );
+        std::printf("required %s\n", joined(tf::headerKeywords()).c_str());
+        std::printf("optional %s\n", joined(tf::optionalKeywords()).c_str());
+        std::printf("ignored %s\n", joined(tf::ignoredKeywords()).c_str());
+        std::printf("segment %s\n", joined(tf::segmentKeywords()).c_str());
     }
 
     const dictionary& selectModelDict
@@ -234,6 +334,17 @@ int main(int argc, char *argv[])
         "kinematic",
         "with -state: p is kinematic [m2/s2], p_Pa = rho p"
     );
+    argList::addBoolOption
+    (
+        "keywords",
+        "print the keyword reference of granularMuICoeffs (markdown) and the"
+        " keywords of every registered law and regularisation; reads no case"
+    );
+    argList::addBoolOption
+    (
+        "tableFormat",
+        "print the constants of the table-file format; reads no case"
+    );
     argList::addOption
     (
         "phase",
@@ -251,6 +362,21 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+
+    // Facts of the code, not of a case
+    if (args.found("keywords") || args.found("tableFormat"))
+    {
+        if (args.found("keywords"))
+        {
+            printKeywords();
+        }
+        if (args.found("tableFormat"))
+        {
+            printTableFormat();
+        }
+        std::fflush(stdout);
+        return 0;
+    }
 
     // Silence Info (banner-like chatter); errors still go to stderr
     messageStream::level = 0;

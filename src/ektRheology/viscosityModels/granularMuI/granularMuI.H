@@ -137,34 +137,36 @@ Usage
         sigma 0;
     \endverbatim
 
-    Keywords of granularMuICoeffs (unit, default, legal values):
+    Keywords of granularMuICoeffs (the keyword reference, printed by
+    ektEval -keywords from granularMuIKeywords.C; a test compares this
+    table, docs/configuration.md and README.md with it):
     \table
-        Property       | Description                  | Required | Default
-        d              | grain diameter [m], > 0       | yes |
-        rho_p          | grain material density [kg/m3], > 0 | yes |
-        rho            | bulk density [kg/m3], > 0: converts kinematic p to Pa and mu p to nu | no | rho of the enclosing dictionary (interFoam phase), else required
-        law            | EKTdirect, EKTtable, tableFile, JopForterrePouliquen | yes |
-        file           | tableFile: table written by ektfoam table (docs/tables.md) | tableFile |
-        e_n            | EKT*: normal restitution, 0 < e_n <= 1 | EKT* |
-        mu_p           | EKT*: interparticle friction, >= 0 | EKT* |
-        tolerance      | EKTtable: max relative error, [1e-13, 1e-2] | no | 1e-8
-        I_min          | EKTtable: table start, > 0 | no | 1e-8
-        I_max          | EKTtable: table end, > I_min | no | 10
-        belowRange     | EKTtable: asymptote or clamp below I_min | no | asymptote
-        mu_s           | JopForterrePouliquen: static friction, > 0 | JFP |
-        mu_2           | JopForterrePouliquen: limiting friction, > mu_s | JFP |
-        I_0            | JopForterrePouliquen: inertial number scale, > 0 | JFP |
-        pressure       | name of the pressure field  | no | p
-        pMin           | pressure floor [Pa], > 0     | no | 1e-3
-        regularisation | none, cap, additive, Papanastasiou | yes |
-        nuMax          | cap: viscosity cap [m2/s], > nuMin | cap |
-        nuMin          | cap: viscosity floor [m2/s], > 0 | cap |
-        delta          | additive: strain-rate scale [1/s], > 0 | additive |
-        m              | Papanastasiou: time scale [s], > 0 | Papanastasiou |
-        lowIRegularisation | none, BarkerGray (EKTdirect, EKTtable, tableFile with an EKT table): well-posed low-I branch | no | none
-        alphaBG        | BarkerGray: branch constant, between the EKT mu^2/(2n) at I_freeze and at I_N (< 2); not with I_join | no | 1.9
-        I_join         | BarkerGray: join, I_N <= I_join < I_freeze; not with alphaBG | no | from alphaBG
-        writeFields    | list of I, mu, alpha, L, pressure, illPosed, wellPosednessC | no | ()
+        Keyword | Meaning [unit] | Legal | Default
+        d | grain diameter [m] | > 0 | required
+        rho_p | grain material density [kg/m3] | > 0 | required
+        rho | bulk density [kg/m3] | > 0 | the enclosing dictionary's rho (interFoam phase), else required; both given and different: error
+        law | the mu(I) curve | EKTdirect, EKTtable, JopForterrePouliquen, tableFile | required
+        file | tableFile: the table file written by ektfoam table (case-relative, <constant> expanded) | an existing table of format revision 1 | required for tableFile
+        e_n | EKT* and tableFile of an EKT table: normal restitution [-] (must equal the table's) | 0 < e_n <= 1 | required for EKT*
+        mu_p | EKT* and tableFile of an EKT table: interparticle friction [-] (must equal the table's) | >= 0 | required for EKT*
+        tolerance | EKTtable: max relative error of mu and alpha [-] | 1e-13 ... 1e-2 | 1e-8
+        I_min | EKTtable: table start [-] | > 0 | 1e-8
+        I_max | EKTtable: table end [-] | > I_min | 10
+        belowRange | EKTtable: below I_min | asymptote (I^2 law to (mu_s, nu_s)), clamp | asymptote
+        mu_s | JopForterrePouliquen: static friction [-] | > 0 | required for it
+        mu_2 | JopForterrePouliquen: limiting friction [-] | > mu_s | required for it
+        I_0 | JopForterrePouliquen: inertial number scale [-] | > 0 | required for it
+        pressure | name of the pressure field | a volScalarField in Pa or m2/s2 | p
+        pMin | pressure floor [Pa] | > 0 | 1e-3
+        regularisation | gammaDot -> 0 | Papanastasiou, additive, cap, none | required
+        nuMax | cap: viscosity cap [m2/s] | > nuMin | required for cap
+        nuMin | cap: viscosity floor [m2/s] | > 0 | required for cap
+        delta | additive: strain-rate scale [1/s] | > 0 | required for additive
+        m | Papanastasiou: time scale [s] | > 0 | required for Papanastasiou
+        lowIRegularisation | well-posed low-I branch of Barker & Gray (2017), C1-joined to EKT | none, BarkerGray (EKTdirect, EKTtable, tableFile with an EKT table only) | none
+        alphaBG | BarkerGray: branch constant alpha [-]; the join is the smallest I >= I_N with mu^2/(2n) = alphaBG | between the EKT values of mu^2/(2n) at I_freeze and at I_N (< 2); not with I_join | 1.9
+        I_join | BarkerGray: join [-] | I_N <= I_join < I_freeze; not with alphaBG | from alphaBG
+        writeFields | optional output fields | list of I mu alpha L pressure illPosed wellPosednessC | ()
     \endtable
     Dimensional quantities accept plain SI numbers or dimensioned entries
     ("d [0 1 0 0 0 0 0] 1e-3"); other dimensions are an error.  The

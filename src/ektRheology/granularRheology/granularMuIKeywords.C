@@ -1,0 +1,266 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ektFoam: granular rheology from extended kinetic
+   \\    /   O peration     | theory for OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 ektFoam authors
+-------------------------------------------------------------------------------
+License
+    This file is part of ektFoam, built on OpenFOAM.
+
+    ektFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    ektFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with ektFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Description
+    The keyword reference of granularMuICoeffs: one row per keyword (name,
+    meaning with its unit, legal values, default), the one statement of
+    the table that docs/configuration.md, README.md and granularMuI.H
+    show.  `ektEval -keywords` prints it as a markdown table; the test
+    tests/openfoam/test_keyword_reference.py fails when any copy differs
+    from it or when it lists a keyword the reader does not accept (or
+    misses one it does).  The legal values of the selecting keywords (law,
+    regularisation) and of writeFields are taken from the registries, not
+    written here.
+
+\*---------------------------------------------------------------------------*/
+
+#include "granularRheology.H"
+#include "tableFile.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+    using namespace Foam;
+
+    //- "`a`, `b`, `c`"
+    string quotedList(const UList<word>& names)
+    {
+        string s;
+        forAll(names, i)
+        {
+            s += (i ? ", `" : "`") + names[i] + "`";
+        }
+        return s;
+    }
+}
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
+
+Foam::List<Foam::granularRheology::keywordDoc>
+Foam::granularRheology::keywordReference()
+{
+    List<keywordDoc> rows
+    ({
+        {
+            "d",
+            "grain diameter [m]",
+            "> 0",
+            "required"
+        },
+        {
+            "rho_p",
+            "grain material density [kg/m3]",
+            "> 0",
+            "required"
+        },
+        {
+            "rho",
+            "bulk density [kg/m3]",
+            "> 0",
+            "the enclosing dictionary's `rho` (interFoam phase), else"
+            " required; both given and different: error"
+        },
+        {
+            "law",
+            "the mu(I) curve",
+            "@law",
+            "required"
+        },
+        {
+            "file",
+            "tableFile: the table file written by `ektfoam table`"
+            " (case-relative, `<constant>` expanded)",
+            "@file",
+            "required for tableFile"
+        },
+        {
+            "e_n",
+            "EKT* and tableFile of an EKT table: normal restitution [-]"
+            " (must equal the table's)",
+            "0 < e_n <= 1",
+            "required for EKT*"
+        },
+        {
+            "mu_p",
+            "EKT* and tableFile of an EKT table: interparticle friction"
+            " [-] (must equal the table's)",
+            ">= 0",
+            "required for EKT*"
+        },
+        {
+            "tolerance",
+            "EKTtable: max relative error of mu and alpha [-]",
+            "1e-13 ... 1e-2",
+            "1e-8"
+        },
+        {
+            "I_min",
+            "EKTtable: table start [-]",
+            "> 0",
+            "1e-8"
+        },
+        {
+            "I_max",
+            "EKTtable: table end [-]",
+            "> I_min",
+            "10"
+        },
+        {
+            "belowRange",
+            "EKTtable: below I_min",
+            "`asymptote` (I^2 law to (mu_s, nu_s)), `clamp`",
+            "`asymptote`"
+        },
+        {
+            "mu_s",
+            "JopForterrePouliquen: static friction [-]",
+            "> 0",
+            "required for it"
+        },
+        {
+            "mu_2",
+            "JopForterrePouliquen: limiting friction [-]",
+            "> mu_s",
+            "required for it"
+        },
+        {
+            "I_0",
+            "JopForterrePouliquen: inertial number scale [-]",
+            "> 0",
+            "required for it"
+        },
+        {
+            "pressure",
+            "name of the pressure field",
+            "a volScalarField in Pa or m2/s2",
+            "`p`"
+        },
+        {
+            "pMin",
+            "pressure floor [Pa]",
+            "> 0",
+            "1e-3"
+        },
+        {
+            "regularisation",
+            "gammaDot -> 0",
+            "@regularisation",
+            "required"
+        },
+        {
+            "nuMax",
+            "cap: viscosity cap [m2/s]",
+            "> nuMin",
+            "required for cap"
+        },
+        {
+            "nuMin",
+            "cap: viscosity floor [m2/s]",
+            "> 0",
+            "required for cap"
+        },
+        {
+            "delta",
+            "additive: strain-rate scale [1/s]",
+            "> 0",
+            "required for additive"
+        },
+        {
+            "m",
+            "Papanastasiou: time scale [s]",
+            "> 0",
+            "required for Papanastasiou"
+        },
+        {
+            "lowIRegularisation",
+            "well-posed low-I branch of Barker & Gray (2017), C1-joined"
+            " to EKT",
+            "`none`, `BarkerGray` (EKTdirect, EKTtable, tableFile with"
+            " an EKT table only)",
+            "`none`"
+        },
+        {
+            "alphaBG",
+            "BarkerGray: branch constant alpha [-]; the join is the"
+            " smallest I >= I_N with mu^2/(2n) = alphaBG",
+            "between the EKT values of mu^2/(2n) at I_freeze and at I_N"
+            " (< 2); not with `I_join`",
+            "1.9"
+        },
+        {
+            "I_join",
+            "BarkerGray: join [-]",
+            "I_N <= I_join < I_freeze; not with `alphaBG`",
+            "from `alphaBG`"
+        },
+        {
+            "writeFields",
+            "optional output fields",
+            "@writeFields",
+            "`()`"
+        }
+    });
+
+    // The legal values that registries and enumerations define
+    wordList fields(nOutputFields);
+    forAll(fields, f)
+    {
+        fields[f] = outputFieldNames[outputField(f)];
+    }
+    for (keywordDoc& row : rows)
+    {
+        if (row.legal == "@law")
+        {
+            row.legal = quotedList(muILaw::names());
+        }
+        else if (row.legal == "@regularisation")
+        {
+            row.legal = quotedList(granularRegularisation::names());
+        }
+        else if (row.legal == "@writeFields")
+        {
+            string list;
+            forAll(fields, f)
+            {
+                list += (f ? " " : "") + fields[f];
+            }
+            row.legal = "list of `" + list + "`";
+        }
+        else if (row.legal == "@file")
+        {
+            row.legal =
+                "an existing table of format revision "
+              + Foam::name(muILaws::tableFile::formatRevision);
+        }
+    }
+    return rows;
+}
+
+
+// ************************************************************************* //

@@ -141,25 +141,25 @@ Foam::string Foam::ektTheory::checkParameters
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-inline void Foam::ektTheory::W
+inline void Foam::ektTheory::B
 (
     const scalar x,
-    scalar& W,
-    scalar& xdW,
+    scalar& B,
+    scalar& xdB,
     const bool denseSide
 ) const
 {
     if (x < x49_ || (denseSide && x == x49_))
     {
-        // nu > 0.49: W = 1 + B (nu - 0.49)/(nu_rcp - nu)
+        // nu > 0.49: B = 1 + a (nu - 0.49)/(nu_rcp - nu)
         const scalar den = dRcp_ + x;
-        W = 1.0 + B_*(x49_ - x)/den;
-        xdW = x*B_*(nuRcp - nuFreeze)/(den*den);
+        B = 1.0 + a_*(x49_ - x)/den;
+        xdB = x*a_*(nuRcp - nuFreeze)/(den*den);
     }
     else
     {
-        W = 1.0;
-        xdW = 0.0;
+        B = 1.0;
+        xdB = 0.0;
     }
 }
 
@@ -185,11 +185,11 @@ void Foam::ektTheory::lnIDense
     const scalar xg0 = x*f*P + 2.0*a*a/D_;
     const scalar x2dg0 = x*x*(df*P + f*dP) + 2.0*(2.0*a*x + a*a)/D_;
 
-    scalar Wx, xdW;
-    W(x, Wx, xdW, denseSide);
+    scalar Bx, xdB;
+    B(x, Bx, xdB, denseSide);
 
-    lnI = 0.5*(lnR_ - std::log(Wx) - std::log(C1_*nu*nu*xg0) + t);
-    dlnIdt = 0.5*(xdW/Wx + 2.0*x/nu + x2dg0/xg0);
+    lnI = 0.5*(lnR_ - std::log(Bx) - std::log(C1_*nu*nu*xg0) + t);
+    dlnIdt = 0.5*(xdB/Bx + 2.0*x/nu + x2dg0/xg0);
 }
 
 
@@ -234,24 +234,24 @@ Foam::ektTheory::ektTheory(const scalar e_n, const scalar mu_p)
     R_ = 15.0*(1.0 - e_*e_)/(2.0*J_);
     lnR_ = std::log(R_);
     A_ = 4.0*J_/(5.0*std::sqrt(pi)*(1.0 + en_));
-    B_ = 26.0*(1.0 - e_)/15.0;
+    a_ = 26.0*(1.0 - e_)/15.0;
     C1_ = 2.0*(1.0 + en_);
     x40_ = nuS_ - nuDense;
     D_ = x40_*x40_;
     x49_ = nuS_ - nuFreeze;
     dRcp_ = nuRcp - nuS_;
 
-    scalar W0, xdW0;
-    W(0.0, W0, xdW0);
-    muS_ = A_*std::sqrt(R_/W0);
+    scalar B0, xdB0;
+    B(0.0, B0, xdB0);
+    muS_ = A_*std::sqrt(R_/B0);
     muInf_ = A_*std::sqrt(R_);
 
     scalar dummy;
     lnIDense(std::log(x49_), lnI49_, dummy);
     lnIDense(std::log(x40_), lnI40_, dummy);
 
-    // x -> 0: x g0 -> 2, ln I -> (ln R - ln W0 - ln(2 C1 nu_s^2) + t)/2
-    lnCAsym_ = -lnR_ + std::log(W0) + std::log(2.0*C1_*nuS_*nuS_);
+    // x -> 0: x g0 -> 2, ln I -> (ln R - ln B0 - ln(2 C1 nu_s^2) + t)/2
+    lnCAsym_ = -lnR_ + std::log(B0) + std::log(2.0*C1_*nuS_*nuS_);
 
     // Initial guesses of the inverse mapping (the solver without them
     // fills them)
@@ -331,17 +331,17 @@ Foam::scalar Foam::ektTheory::inertialNumber(const scalar nu) const
 
 Foam::scalar Foam::ektTheory::stressRatio(const scalar nu) const
 {
-    scalar Wx, xdW;
-    W(nuS_ - nu, Wx, xdW);
-    return A_*std::sqrt(R_/Wx);
+    scalar Bx, xdB;
+    B(nuS_ - nu, Bx, xdB);
+    return A_*std::sqrt(R_/Bx);
 }
 
 
 Foam::scalar Foam::ektTheory::correlationLength(const scalar nu) const
 {
-    scalar Wx, xdW;
-    W(nuS_ - nu, Wx, xdW);
-    return Wx;
+    scalar Bx, xdB;
+    B(nuS_ - nu, Bx, xdB);
+    return Bx;
 }
 
 
@@ -520,18 +520,18 @@ Foam::ektTheory::state Foam::ektTheory::stateAt
             (nu == nuFreeze) ? x49_ : (nu == nuDense) ? x40_ : nuS_ - nu;
         const scalar t = std::log(x);
 
-        scalar lnI, dlnIdt, Wx, xdW;
+        scalar lnI, dlnIdt, Bx, xdB;
         lnIDense(x, t, lnI, dlnIdt, denseSide);
-        W(x, Wx, xdW, denseSide);
+        B(x, Bx, xdB, denseSide);
 
         s.I = std::exp(lnI);
         s.x = x;
         s.alpha = nu;
-        s.mu = A_*std::sqrt(R_/Wx);
-        s.L = Wx;
+        s.mu = A_*std::sqrt(R_/Bx);
+        s.L = Bx;
         const scalar xs = 2*dlnIdt;
         s.dalphadlnI = -2*x/xs;
-        s.dmudlnI = s.mu*(xdW/Wx)/xs;
+        s.dmudlnI = s.mu*(xdB/Bx)/xs;
     }
     else
     {
@@ -583,12 +583,12 @@ Foam::ektTheory::state Foam::ektTheory::evaluate(const scalar I) const
     if (!(I > 0))
     {
         // I = 0 (and, defensively, anything not positive): quasi-static
-        scalar W0, xdW0;
-        W(0.0, W0, xdW0);
+        scalar B0, xdB0;
+        B(0.0, B0, xdB0);
         s.x = 0;
         s.alpha = nuS_;
         s.mu = muS_;
-        s.L = W0;
+        s.L = B0;
         s.dmudlnI = 0;
         s.dalphadlnI = 0;
         return s;
@@ -614,17 +614,17 @@ Foam::ektTheory::state Foam::ektTheory::evaluate(const scalar I) const
         s.x = x;
         s.alpha = nuS_ - x;
 
-        scalar Wx, xdW;
-        W(x, Wx, xdW);
-        s.mu = A_*std::sqrt(R_/Wx);
-        s.L = Wx;
+        scalar Bx, xdB;
+        B(x, Bx, xdB);
+        s.mu = A_*std::sqrt(R_/Bx);
+        s.L = Bx;
 
         // d ln I/d t = x S/2 (finite down to x = 0, where it is 1/2)
         scalar lnI, dlnIdt;
         lnIDense(t, lnI, dlnIdt);
         const scalar xs = 2*dlnIdt;
         s.dalphadlnI = -2*x/xs;
-        s.dmudlnI = s.mu*(xdW/Wx)/xs;
+        s.dmudlnI = s.mu*(xdB/Bx)/xs;
     }
     else
     {

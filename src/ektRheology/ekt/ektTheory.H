@@ -43,7 +43,7 @@ Description
              + (pi/4)(3 e_n - 1)(1 + e_n)^2/[24 - (1 - e_n)(11 - e_n)]
         R    = f3/f2 = 15 (1 - e^2)/(2 J)
         A    = 4 J/(5 sqrt(pi) (1 + e_n))
-        B    = 26 (1 - e)/15,   nu_rcp = 0.64
+        a    = 26 (1 - e)/15,   nu_rcp = 0.64
     \endverbatim
 
     Table I with G = nu g0:
@@ -51,15 +51,17 @@ Description
         f1 = 2 (1 + e_n) nu G
         g0 = f (2 - nu)/(2 (1 - nu)^3) + (1 - f) 2/(nu_s - nu)
         f  = 1 (nu < 0.4),  (nu_s - nu)(nu + nu_s - 0.8)/(nu_s - 0.4)^2 else
-        L* = R^(-1/2) W^(3/2),
-        W  = 1 + B (nu - 0.49)/(nu_rcp - nu) for nu > 0.49, W = 1 else
+        L* = R^(-1/2) B^(3/2),
+        B  = 1 + a (nu - 0.49)/(nu_rcp - nu) for nu > 0.49, B = 1 else
     \endverbatim
+    (B is the bracket of L* and a its coefficient, named as in
+    docs/theory.md and in Python's ektfoam EKT model)
 
     Simple shear (Eqs. 6-9) then reduces to
     \verbatim
-        mu = A (R/W)^(1/2)                 (Eq. 7; mu_inf = A R^(1/2), nu <= 0.49)
-        L  = R^(1/3) L*^(2/3) = W          (Eq. 8; L = 1 for nu <= 0.49)
-        I  = (R/(W f1))^(1/2)              (Eq. 9)
+        mu = A (R/B)^(1/2)                 (Eq. 7; mu_inf = A R^(1/2), nu <= 0.49)
+        L  = R^(1/3) L*^(2/3) = B          (Eq. 8; L = 1 for nu <= 0.49)
+        I  = (R/(B f1))^(1/2)              (Eq. 9)
     \endverbatim
 
     Numerics (docs/theory.md): every function takes the gap x = nu_s - nu,
@@ -191,11 +193,11 @@ private:
         //- ln R
         scalar lnR_;
 
-        //- A = 4 J/(5 sqrt(pi)(1 + e_n)), mu = A (R/W)^(1/2)
+        //- A = 4 J/(5 sqrt(pi)(1 + e_n)), mu = A (R/B)^(1/2)
         scalar A_;
 
-        //- B = 26 (1 - e)/15
-        scalar B_;
+        //- a = 26 (1 - e)/15
+        scalar a_;
 
         //- C1 = 2 (1 + e_n), f1 = C1 nu^2 g0
         scalar C1_;
@@ -239,13 +241,13 @@ private:
         //- Fill a guess table on [s0, s1] with the solver (dense or dilute)
         void fillGuess(guessTable& g, scalar s0, scalar s1, bool dense);
 
-        //- W and x dW/dnu at gap x; at x = x49 exactly the derivative is
+        //- B and x dB/dnu at gap x; at x = x49 exactly the derivative is
         //- the one-sided limit from nu > 0.49 if denseSide, else 0
-        inline void W
+        inline void B
         (
             const scalar x,
-            scalar& W,
-            scalar& xdW,
+            scalar& B,
+            scalar& xdB,
             const bool denseSide = false
         ) const;
 

@@ -134,13 +134,14 @@ class EKT:
         self.e: float = e
         self.nu_s: float = float(theory.shear_rigidity(mp))
         self.J: float = float(theory.J(en))
-        self.R: float = 15.0 * (1.0 - e * e) / (2.0 * self.J)
+        c1, c2, c3, _ = (float(c) for c in theory.nuG_coefficients(en, mp))
+        self.R: float = float(theory.dissipation_ratio(en, mp))
         #: f2/f1 = 4 J/(5 sqrt(pi)(1 + e_n))
-        self._K = 4.0 * self.J / (5.0 * math.sqrt(math.pi) * (1.0 + en))
+        self._K = c2 / c1
         self.mu_inf: float = self._K * math.sqrt(self.R)
-        self._a = 26.0 * (1.0 - e) / 15.0
+        self._a = float(theory.correlation_coefficient(e))
         self._lnR = math.log(self.R)
-        self._ln2f = math.log(2.0 * (1.0 + en))
+        self._ln2f = math.log(c1)
         self._lnnus = math.log(self.nu_s)
         self._rcp_gap = NU_RCP - self.nu_s  # exact (Sterbenz)
         self._freeze_gap = self.nu_s - NU_FREEZE
@@ -172,11 +173,7 @@ class EKT:
         ``rigid`` selects the nu > 0.49 branch (L = B > 1). No 1/x appears anywhere, so x may
         be 0 or subnormal (``ln x`` carries the magnitude).
         """
-        f, omf, fp = theory._blend_gap(x, self.nu_s)
-        one_m = 1.0 - nu
-        cs = (2.0 - nu) / (2.0 * one_m**3)
-        csp = cs * (3.0 / one_m - 1.0 / (2.0 - nu))
-        N = 2.0 * omf + x * f * cs  # = x g0
+        N, xg = theory._xg0_and_slope(x, self.nu_s)  # x g0 and x g0'/g0
         # nu - 0.49 and 0.64 - nu from the gap: 0.64 - nu_s is small (0.004 at mu_p = 0), and
         # forming it from the rounded nu would cost ~160 ulps of B
         den = self._rcp_gap + x
@@ -186,7 +183,6 @@ class EKT:
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             lng0 = np.log(N) - lnx
             lnI = 0.5 * (self._lnR - self._ln2f - 2.0 * lnnu - lng0 - np.log(B))
-        xg = (2.0 * omf + x * x * f * csp + x * fp * (x * cs - 2.0)) / N
         xb = x * Bp / B
         return _Core(lnI, B, xg, xb)
 

@@ -21,6 +21,9 @@ COMMANDS: dict[str, tuple[str, str]] = {
                        "granular column collapse at several aspect ratios vs Lube/Lajeunesse"),
     "advise": ("ektfoam.advise", "report the I range a case visits and the cheapest adequate law"),
     "bench": ("ektfoam.bench", "whole-case speed/accuracy trade study"),
+    "nonlocal-incline": ("ektfoam.non_local.cli.incline",
+                         "steady layer on an incline from non-local EKT (profile.json + PNG)"),
+    "hstop": ("ektfoam.non_local.cli.hstop", "stopping height h_stop(theta) of non-local EKT"),
 }
 
 

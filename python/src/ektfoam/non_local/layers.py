@@ -144,9 +144,14 @@ def _guess_mesh(h: float, n: int = 120) -> Array:
 
 
 def _output_grid(x_sol: Array, length: float, n: int = 2001) -> Array:
+    """The solver's nodes and a grid graded to both ends, without near-duplicates (y must increase)."""
     t = np.linspace(0.0, 1.0, n)
     graded = length * 0.5 * (1.0 - np.cos(np.pi * t))
-    return np.unique(np.concatenate([x_sol, graded]))
+    x = np.unique(np.concatenate([x_sol, graded]))
+    keep = np.concatenate([[True], np.diff(x) > 1e-9 * length])
+    x = x[keep]
+    x[-1] = length
+    return x
 
 
 # --------------------------------------------------------------------------- inclined layer

@@ -47,3 +47,12 @@ def test_file_round_trip_any_material(tmp_path_factory, material):
     I = np.geomspace(1e-9, 20, 300)
     assert np.array_equal(t.mu(I), back.mu(I))
     assert np.array_equal(t.volume_fraction(I), back.volume_fraction(I))
+
+
+def test_regression_mu_not_above_mu_inf_at_the_freezing_point():
+    """e_n 0.5, mu_p 0.125 (found by hypothesis): nu one rounding above 0.49 gave B < 1 and
+    mu = mu_inf (1 + eps) at I_freeze, so the table's segment above I_freeze decreased by an ulp."""
+    m = EKT(0.5, 0.125)
+    I = m.I_freeze * (1 + np.linspace(-1e-12, 1e-12, 201))
+    assert np.all(np.asarray(m.mu(I)) <= m.mu_inf)
+    build_ekt_table(m, 1e-6)  # used to raise TableError (mu decreases between nodes 0 and 1)

@@ -24,6 +24,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "nonlocal-incline": ("ektfoam.non_local.cli.incline",
                          "steady layer on an incline from non-local EKT (profile.json + PNG)"),
     "hstop": ("ektfoam.non_local.cli.hstop", "stopping height h_stop(theta) of non-local EKT"),
+    "nonlocal-study": ("ektfoam.studies.non_local",
+                       "non-local EKT studies: h_stop(theta), flow rule, profiles, base map (docs figures)"),
 }
 
 

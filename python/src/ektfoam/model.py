@@ -434,7 +434,8 @@ class EKT:
         """
         shape, x, nu, lnx, lnnu, s = self._inverse(I)
         rigid = nu > NU_FREEZE
-        B = np.where(rigid, 1.0 + self._a * (self._freeze_gap - x) / (self._rcp_gap + x), 1.0)
+        # B >= 1: a nu one rounding above 0.49 must not give mu > mu_inf (as in _core)
+        B = np.where(rigid, np.maximum(1.0 + self._a * (self._freeze_gap - x) / (self._rcp_gap + x), 1.0), 1.0)
         return _scalar_out((self.mu_inf / np.sqrt(B)).reshape(shape))
 
     def volume_fraction(self, I: npt.ArrayLike) -> FloatOrArray:

@@ -11,6 +11,8 @@ imports a study (an import-linter ``layers`` contract in ``python/pyproject.toml
 ``ektfoam table-study``             :mod:`~ektfoam.studies.table_sizes`: table size vs error
 ``ektfoam extremes``                :mod:`~ektfoam.studies.extremes`: solver runs at extremes
 ``ektfoam wellposedness-experiment``  :mod:`~ektfoam.studies.wellposedness`: growth vs mesh
+``ektfoam wellposedness-table``     :mod:`~ektfoam.studies.wellposedness_table`: docs table
+``ektfoam nonlocal-study``          :mod:`~ektfoam.studies.non_local`: h_stop, flow rule
 ==================================  =========================================================
 """
 

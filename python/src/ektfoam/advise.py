@@ -92,8 +92,6 @@ def _num(coeffs: dict, parent: dict, key: str, default: float | None = None) -> 
 
 def strain_rate(case: Path, time: str, ncells: int) -> np.ndarray:
     """sqrt(2)|symm(grad U)| per cell (grad U from OpenFOAM's postProcess, as the model sees it)."""
-    import fluidfoam
-
     if not (case / time / "grad(U)").is_file():
         subprocess.run(
             ["postProcess", "-case", str(case), "-func", "grad(U)", "-time", time],
@@ -101,7 +99,7 @@ def strain_rate(case: Path, time: str, ncells: int) -> np.ndarray:
             capture_output=True,
             text=True,
         )
-    g = np.asarray(fluidfoam.readtensor(str(case), time, "grad(U)", verbose=False), float).reshape(9, -1)
+    g = caseread.tensor_field(case, time, "grad(U)")
     if g.shape[1] == 1:
         g = np.repeat(g, ncells, axis=1)
     G = g.reshape(3, 3, -1)

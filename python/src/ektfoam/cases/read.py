@@ -23,6 +23,7 @@ __all__ = [
     "cell_centres",
     "scalar_field",
     "vector_field",
+    "tensor_field",
     "patch_value",
     "patch_face_centres",
     "mesh_points",
@@ -102,6 +103,13 @@ def vector_field(case: str | os.PathLike[str], time: str, name: str, ncells: int
     if ncells is not None and v.shape[1] == 1:
         v = np.repeat(v, ncells, axis=1)
     return v
+
+
+def tensor_field(case: str | os.PathLike[str], time: str, name: str) -> np.ndarray:
+    """Cell values of a volTensorField (fluidfoam), shape (9, ncells) or (9, 1) for a uniform one."""
+    import fluidfoam
+
+    return np.asarray(fluidfoam.readtensor(str(case), time, name, verbose=False), float).reshape(9, -1)
 
 
 def patch_value(case: str | os.PathLike[str], time: str, name: str, patch: str) -> np.ndarray:

@@ -310,16 +310,16 @@ def test_illposed_field_in_pimpleFoam(openfoam, tmp_path, lowI, record_property)
 
 # --- at rest -----------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("regularisation,reg", [
+@pytest.mark.parametrize("reg_name,reg", [
     ("cap", {"nuMax": 1.0, "nuMin": 1e-5}),
     ("additive", {"delta": 0.5}),
     ("Papanastasiou", {"m": 20.0}),
     ("none", {}),
 ])
-def test_viscosity_at_rest_is_finite_and_positive(openfoam, tmp_path, regularisation, reg):
+def test_viscosity_at_rest_is_finite_and_positive(openfoam, tmp_path, reg_name, reg):
     """mu(0) = 0 on the branch: nu is formed with max(mu, mu(DBL_MIN)) (~0.05), so a cell at rest
     keeps a stress; states through the solver's kernel (ektEval -state)."""
-    m = model(regularisation=regularisation, reg=reg)
+    m = model(regularisation=reg_name, reg=reg)
     ekt_reg = regularisation(EKT(0.7, 0.5))
     mu_rest = float(ekt_reg.mu(DBL_MIN))
     assert mu_rest == pytest.approx(math.sqrt(ekt_reg.alpha / (ekt_reg.log_A - math.log(DBL_MIN))), rel=1e-14)
@@ -337,7 +337,7 @@ def test_viscosity_at_rest_is_finite_and_positive(openfoam, tmp_path, regularisa
     I = m.inertial_number(p_pa, g)
     mu_use = np.maximum(np.asarray(ekt_reg.mu(I), float), mu_rest)
     assert rel(nu, m.regularise(mu_use * p_pa / m.rho, g)) <= 1e-12
-    if regularisation == "additive":
+    if reg_name == "additive":
         assert nu[0] == pytest.approx(mu_rest * 1500.0 / 1500.0 / 0.5, rel=1e-14)
 
 

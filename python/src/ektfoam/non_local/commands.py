@@ -1,6 +1,6 @@
 """The ``ektfoam nonlocal-incline`` and ``ektfoam hstop`` commands (thin layer over the solver).
 
-Both end a failure with one line and exit status 2 (through :class:`ektfoam.cli.CommandError`)
+Both end a failure with one line and exit status 2 (a ValueError, which the entry point prints as one line)
 and leave no partial output: ``nonlocal-incline`` writes into a temporary folder beside the
 output and renames it into place only when everything is written.
 """
@@ -22,10 +22,6 @@ from .walls import parse_wall
 DEFAULT_BASE = "jj:specularity=1,restitution=0.7"
 
 
-class _Error(Exception):
-    pass
-
-
 def _material_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--e-n", type=float, required=True, help="normal restitution e_n, in (0, 1]")
     p.add_argument("--mu-p", type=float, required=True, help="interparticle friction mu_p, >= 0")
@@ -43,9 +39,8 @@ def _grains(args: argparse.Namespace) -> Grains:
 
 
 def _command_error(msg: str) -> Exception:
-    from ..cli import CommandError
-
-    return CommandError(msg)
+    """A one-line user error: ``ektfoam``'s entry point prints ValueError as one line, exit 2."""
+    return ValueError(msg)
 
 
 # --------------------------------------------------------------------------- nonlocal-incline

@@ -219,7 +219,7 @@ def incline(
     density: Density = "variable",
     rho: float | None = None,
     tol: float = DEFAULT_TOL,
-    max_nodes: int = 200_000,
+    max_nodes: int = 30_000,
     guess: Profile | None = None,
 ) -> Profile:
     """Steady flow of a layer of depth h down a plane inclined at theta (free surface on top).
@@ -406,7 +406,7 @@ def couette(
     *,
     g_normal: float = 0.0,
     tol: float = DEFAULT_TOL,
-    max_nodes: int = 200_000,
+    max_nodes: int = 30_000,
 ) -> Profile:
     """Plane Couette flow between a wall at rest (y = 0) and a wall moving at U_wall (y = H).
 

@@ -68,6 +68,7 @@ def _hstop_curve(g: Grains, base: JohnsonJackson, n: int) -> dict[str, Any]:
 
 def _flow_rule(g: Grains, base: JohnsonJackson, angles: list[float], ratios: list[float]) -> dict[str, Any]:
     pts = []
+    failed: list[dict[str, Any]] = []
     from tqdm import tqdm
 
     for th in tqdm(angles, desc=f"flow rule e_n={g.e_n:g}", leave=False):
@@ -78,7 +79,12 @@ def _flow_rule(g: Grains, base: JohnsonJackson, angles: list[float], ratios: lis
             try:
                 prof = incline(g, th, h, base, guess=prof) if prof is not None else incline_continued(g, th, h, base)
             except NoSteadyFlow:
-                prof = incline_continued(g, th, h, base)
+                try:
+                    prof = incline_continued(g, th, h, base)
+                except NoSteadyFlow as exc:
+                    failed.append({"theta": th, "h_over_hstop": r, "error": str(exc)})
+                    prof = None
+                    continue
             Fr = prof.u_mean / math.sqrt(9.81 * h * math.cos(math.radians(th)))
             nu_t = g.local_volume_fraction(math.tan(math.radians(th)))
             I_t = float(g.local.inertial_number(nu_t))
@@ -91,7 +97,7 @@ def _flow_rule(g: Grains, base: JohnsonJackson, angles: list[float], ratios: lis
     A = np.vstack([x, np.ones_like(x)]).T
     slope, icpt = np.linalg.lstsq(A, y, rcond=None)[0]
     scatter = float(np.sqrt(np.mean((y - (slope * x + icpt)) ** 2)) / np.mean(y))
-    return {"points": pts, "beta_origin": beta, "slope": float(slope), "intercept": float(icpt),
+    return {"points": pts, "failed": failed, "beta_origin": beta, "slope": float(slope), "intercept": float(icpt),
             "scatter_rel": scatter}
 
 
@@ -263,7 +269,8 @@ def print_tables(data: dict[str, Any]) -> None:
         print(f"  Pouliquen fit: A = {f['A']:.4g}, theta_1 = {f['theta_1']:.3f}, theta_2 = {f['theta_2']:.3f}, "
               f"rms log error {f['rms_log_error']:.3g}")
         print(f"  flow rule: beta (through 0) = {fr['beta_origin']:.4f} vs Pouliquen {POULIQUEN_BETA}; "
-              f"linear fit Fr = {fr['slope']:.4f} h/h_stop + {fr['intercept']:.4f}; scatter {100 * fr['scatter_rel']:.1f} %")
+              f"linear fit Fr = {fr['slope']:.4f} h/h_stop + {fr['intercept']:.4f}; scatter {100 * fr['scatter_rel']:.1f} %; "
+              f"{len(fr['points'])} points, {len(fr['failed'])} not converged")
     print("base map checks (theta = 25 deg):")
     for c in data["base_map"]["checks"]:
         print(f"  phi' = {c['phi']:.4f}, e_w = {c['e_w']}: {c['status']}, h_stop = {c['h_stop_d']:.4g} d; "

@@ -1194,23 +1194,27 @@ def volume_fraction_from_f1(
         u = np.where(dense, np.log(x_den) - np.log(nr - x_den), np.log(nr - nu_dil) - np.log(nu_dil))
         lo = np.full_like(u, -1500.0)
         hi = np.full_like(u, 1500.0)
+        act = np.arange(u.size)  # Newton runs only on the entries not yet converged
+        ua, la, ha, ta, na, fa = u, lo, hi, target, nr, ln2f
         for _ in range(200):
-            xx, nn, lx, ln_ = _from_u(u, nr)
-            g, slope = _ln_f1_gap(xx, nn, lx, ln_, ln2f, nr)
-            r = g - target
+            xx, nn, lx, ln_ = _from_u(ua, na)
+            g, slope = _ln_f1_gap(xx, nn, lx, ln_, fa, na)
+            r = g - ta
             exact = r == 0.0
             pos = r > 0.0  # f1 too large: nu too large: u too small
-            lo = np.where(pos, u, lo)
-            hi = np.where(pos | exact, hi, u)
+            la = np.where(pos, ua, la)
+            ha = np.where(pos | exact, ha, ua)
             with np.errstate(invalid="ignore", divide="ignore"):
-                un = u - r / slope
-            bis = ~exact & (~np.isfinite(un) | (un <= lo) | (un >= hi))
-            un = np.where(bis, 0.5 * (lo + hi), np.where(exact, u, un))
-            small = np.abs(un - u) <= 4e-16 * np.maximum(1.0, np.abs(u))
-            done = exact | (small & ~bis) | (hi - lo <= 4e-16 * np.maximum(1.0, np.abs(u)))
-            u = un
-            if done.all():
+                un = ua - r / slope
+            bis = ~exact & (~np.isfinite(un) | (un <= la) | (un >= ha))
+            un = np.where(bis, 0.5 * (la + ha), np.where(exact, ua, un))
+            small = np.abs(un - ua) <= 4e-16 * np.maximum(1.0, np.abs(ua))
+            done = exact | (small & ~bis) | (ha - la <= 4e-16 * np.maximum(1.0, np.abs(ua)))
+            u[act] = un
+            keep = ~done
+            if not keep.any():
                 break
+            act, ua, la, ha, ta, na, fa = act[keep], un[keep], la[keep], ha[keep], ta[keep], na[keep], fa[keep]
         else:  # pragma: no cover - the bracket halves at worst, 200 steps exhaust it
             raise RuntimeError("volume_fraction_from_f1 did not converge (internal error, please report)")
         xx, nn, _, _ = _from_u(u, nr)

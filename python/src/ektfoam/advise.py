@@ -114,9 +114,14 @@ def _jop_fit(m, I_lo: float, I_hi: float) -> dict[str, float]:
     (mu_2 - mu_s)/I_0 fixed: a straight line. Such a fit is re-expressed with
     I_0 = 100 I_hi (the same slope), usable numbers whose error is measured again here.
     """
-    from .laws import fit_jop
+    import warnings
 
-    fit = fit_jop(m, I_lo, I_hi)
+    from .laws import DegenerateFitWarning, fit_jop
+
+    with warnings.catch_warnings():
+        # reported in the advice (degenerate), not as a warning
+        warnings.simplefilter("ignore", DegenerateFitWarning)
+        fit = fit_jop(m, I_lo, I_hi)
     mu_s, mu_2, I_0 = float(fit.mu_s), float(fit.mu_2), float(fit.I_0)
     if not (math.isfinite(I_0) and 100 * I_hi >= I_0 and math.isfinite(mu_2)):
         slope = (mu_2 - mu_s) / I_0 if math.isfinite(I_0) and I_0 > 0 else 0.0
@@ -127,7 +132,7 @@ def _jop_fit(m, I_lo: float, I_hi: float) -> dict[str, float]:
     I = np.geomspace(I_lo, I_hi, 4001)
     law = mu_s + (mu_2 - mu_s) * I / (I_0 + I)
     err = float(np.max(np.abs(law / m.mu(I) - 1)))
-    return {"mu_s": mu_s, "mu_2": mu_2, "I_0": I_0, "max_rel_error": err}
+    return {"mu_s": mu_s, "mu_2": mu_2, "I_0": I_0, "max_rel_error": err, "degenerate": float(fit.degenerate)}
 
 
 def advise(case: str | Path, accuracy: float = 1e-3, time: str | None = None) -> Advice:
@@ -291,7 +296,12 @@ def format_advice(a: Advice) -> str:
         f"price of each law for max error {a.accuracy:g} in mu over the visited range (the case uses {a.law_in_case})",
         f"  {'law':<22}{'max error':>12}  {'cost per cell':<24}adequate",
         f"  {'JopForterrePouliquen':<22}{a.jop['max_rel_error']:>12.2e}  "
-        f"{'closed form':<24}{'yes' if a.jop_adequate else 'no'}",
+        f"{'closed form':<24}{'yes' if a.jop_adequate else 'no'}"
+        + (
+            "  (the fit degenerated to a straight line, I_0 and mu_2 ran away: re-expressed with I_0 = 100 I_max)"
+            if a.jop.get("degenerate")
+            else ""
+        ),
         f"  {'EKTtable':<22}{a.table['certified_mu']:>12.2e}  "
         f"{str(a.table['nodes']) + ' nodes, ' + format(a.table['kB'], '.1f') + ' kB':<24}yes",
         f"  {'EKTdirect':<22}{0.0:>12.2e}  {'Newton solve':<24}yes",

@@ -25,6 +25,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "ektfoam.studies.collapse_sweep",
         "granular column collapse at several aspect ratios vs Lube/Lajeunesse",
     ),
+    "convert-muI": (
+        "ektfoam.cases.convert_muI",
+        "convert an OpenFOAM-muI case (muI, muIreg) into an ektFoam granularMuI case",
+    ),
     "advise": ("ektfoam.advise", "report the I range a case visits and the cheapest adequate law"),
     "bench": ("ektfoam.studies.bench", "whole-case speed/accuracy trade study"),
     "table-study": ("ektfoam.studies.table_sizes", "table node count and memory versus certified error (docs)"),

@@ -19,7 +19,7 @@ from .theory import FloatOrArray, _as_float_array, _real_scalar, _scalar_out
 if TYPE_CHECKING:  # pragma: no cover
     from .model import EKT
 
-__all__ = ["JopForterrePouliquen", "JopFit", "fit_jop", "check_I_range"]
+__all__ = ["JopForterrePouliquen", "JopFit", "DegenerateFitWarning", "fit_jop", "check_I_range"]
 
 
 def _positive_finite(name: str, value: object) -> float:
@@ -130,6 +130,14 @@ class JopForterrePouliquen:
         return _scalar_out((self.mu_2 - self.mu_s) * t * (1.0 - t))
 
 
+class DegenerateFitWarning(UserWarning):
+    """:func:`fit_jop` ran away to a straight line (I_0 or mu_2 without bound)."""
+
+
+#: a fit with I_0 above this multiple of I_max, or mu_2 above this multiple of mu_s, is degenerate
+DEGENERATE_FACTOR = 100.0
+
+
 class JopFit(NamedTuple):
     """Result of :func:`fit_jop`: the fitted law and its honest error."""
 
@@ -146,6 +154,9 @@ class JopFit(NamedTuple):
     I_max: float
     #: I where the max error occurs [-]
     I_at_max: float
+    #: the optimum ran away (I_0 > 100 I_max or mu_2 > 100 mu_s): only the slope
+    #: (mu_2 - mu_s)/I_0 is determined, the constants themselves mean nothing
+    degenerate: bool = False
 
     def law(self) -> JopForterrePouliquen:
         """The fitted law as a :class:`JopForterrePouliquen`."""
@@ -179,6 +190,14 @@ def fit_jop(curve: EKT, I_min: float, I_max: float, *, n_fit: int = 400, n_check
     ------
     ValueError
         Bad range or point counts.
+
+    Warns
+    -----
+    DegenerateFitWarning
+        Where the curve is convex in I over the whole range (EKT at low I: mu - mu_s ~ I^2)
+        the least-squares optimum runs off to I_0 -> inf, mu_2 -> inf with (mu_2 - mu_s)/I_0
+        fixed: a straight line. The result then has ``degenerate`` True (I_0 > 100 I_max or
+        mu_2 > 100 mu_s) and the warning names the slope and a narrower or wider range.
 
     References
     ----------
@@ -227,4 +246,16 @@ def fit_jop(curve: EKT, I_min: float, I_max: float, *, n_fit: int = 400, n_check
     I_chk[0], I_chk[-1] = lo, hi
     err = np.abs(model(best.x, I_chk) / np.asarray(curve.mu(I_chk), dtype=float) - 1.0)
     k = int(np.argmax(err))
-    return JopFit(ms, ms + dm, i0, float(err[k]), lo, hi, float(I_chk[k]))
+    degenerate = bool(i0 > DEGENERATE_FACTOR * hi or ms + dm > DEGENERATE_FACTOR * ms)
+    if degenerate:
+        import warnings
+
+        warnings.warn(
+            f"fit_jop on [{lo:.3g}, {hi:.3g}] degenerated to a straight line: mu_2 = {ms + dm:.3g}, "
+            f"I_0 = {i0:.3g} (only the slope (mu_2 - mu_s)/I_0 = {dm / i0:.4g} is determined; the curve "
+            "is convex in I over the range). Fit a range that reaches the curve's inflection "
+            "(higher I_max) or use law EKTtable",
+            DegenerateFitWarning,
+            stacklevel=2,
+        )
+    return JopFit(ms, ms + dm, i0, float(err[k]), lo, hi, float(I_chk[k]), degenerate)

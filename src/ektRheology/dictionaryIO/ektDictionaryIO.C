@@ -351,10 +351,47 @@ const Foam::wordList& Foam::ektIO::registeredKeywords
 }
 
 
+Foam::label Foam::ektIO::editDistance(const word& a, const word& b)
+{
+    // Levenshtein distance, case-insensitive, two rows
+    const word la(lower(a)), lb(lower(b));
+    const label n = lb.size();
+    labelList prev(n + 1), cur(n + 1);
+    for (label j = 0; j <= n; ++j)
+    {
+        prev[j] = j;
+    }
+    for (label i = 1; i <= label(la.size()); ++i)
+    {
+        cur[0] = i;
+        for (label j = 1; j <= n; ++j)
+        {
+            const label sub = prev[j - 1] + (la[i - 1] == lb[j - 1] ? 0 : 1);
+            cur[j] = min(sub, min(prev[j], cur[j - 1]) + 1);
+        }
+        prev.transfer(cur);
+        cur.setSize(n + 1);
+    }
+    return prev[n];
+}
+
+
 void Foam::ektIO::checkKeywords
 (
     const dictionary& dict,
     const wordHashSet& legal,
+    const string& context
+)
+{
+    checkKeywords(dict, legal, HashTable<string>(), context);
+}
+
+
+void Foam::ektIO::checkKeywords
+(
+    const dictionary& dict,
+    const wordHashSet& legal,
+    const HashTable<string>& aliases,
     const string& context
 )
 {
@@ -377,12 +414,34 @@ void Foam::ektIO::checkKeywords
     OStringStream hints;
     for (const word& key : unknown)
     {
+        const auto alias = aliases.cfind(key);
+        if (alias.found())
+        {
+            hints << "    '" << key << "': did you mean "
+                << alias.val().c_str() << "?" << nl;
+            continue;
+        }
+        // Case slips first, else the nearest keywords within the distance
+        // allowed for the key's length (1 up to 4 letters, else 2)
+        const label maxDist = (key.size() <= 4) ? 1 : 2;
+        label best = maxDist + 1;
         for (const word& l : legalSorted)
         {
-            if (lower(key) == lower(l))
+            const label dist =
+                (lower(key) == lower(l)) ? 0 : editDistance(key, l);
+            best = min(best, dist);
+        }
+        if (best <= maxDist)
+        {
+            for (const word& l : legalSorted)
             {
-                hints << "    '" << key << "': did you mean '" << l << "'?"
-                    << nl;
+                const label dist =
+                    (lower(key) == lower(l)) ? 0 : editDistance(key, l);
+                if (dist == best)
+                {
+                    hints << "    '" << key << "': did you mean '" << l
+                        << "'?" << nl;
+                }
             }
         }
     }

@@ -43,7 +43,9 @@ Description
     dimensions given and those expected.
 
     checkKeywords() compares the keys of a dictionary with a set of legal
-    keys and fails on any other (a misspelt keyword must never be ignored).
+    keys and fails on any other (a misspelt keyword must never be ignored),
+    with "did you mean" hints for case slips, near misses (edit distance)
+    and known foreign names (OpenFOAM-muI's).
 
     The run-time selectable parts (mu(I) laws, regularisations) register
     the keywords each of them reads in one registry, by family ("law",
@@ -245,13 +247,28 @@ struct addKeywords
     }
 };
 
-//- FatalIOError (listing the legal keys) if dict has keys outside legal
+//- FatalIOError (listing the legal keys) if dict has keys outside legal,
+//- with a "did you mean" for case slips and near misses (edit distance 1
+//- for keys up to 4 letters, else 2)
 void checkKeywords
 (
     const dictionary& dict,
     const wordHashSet& legal,
     const string& context
 );
+
+//- The same, with known foreign keys (another code's names) and the hint
+//- for each: "'mus': did you mean mu_s (law JopForterrePouliquen)?"
+void checkKeywords
+(
+    const dictionary& dict,
+    const wordHashSet& legal,
+    const HashTable<string>& aliases,
+    const string& context
+);
+
+//- Case-insensitive Levenshtein distance of two keywords
+label editDistance(const word& a, const word& b);
 
 //- Report an out-of-range value (FatalIOError)
 void rangeError

@@ -156,6 +156,13 @@ Foam::granularRheology::keywordReference()
             "required for it"
         },
         {
+            "mu_inf",
+            "JopForterrePouliquen: high-I term of Barker & Gray (2017),"
+            " mu = (mu_s I_0 + mu_2 I + mu_inf I^2)/(I_0 + I) [-]",
+            ">= 0",
+            "0"
+        },
+        {
             "pressure",
             "name of the pressure field",
             "a volScalarField in Pa or m2/s2",
@@ -200,24 +207,47 @@ Foam::granularRheology::keywordReference()
         {
             "lowIRegularisation",
             "well-posed low-I branch of Barker & Gray (2017), C1-joined"
-            " to EKT",
+            " to the law",
             "`none`, `BarkerGray` (EKTdirect, EKTtable, tableFile with"
-            " an EKT table only)",
+            " an EKT table, JopForterrePouliquen)",
             "`none`"
         },
         {
             "alphaBG",
             "BarkerGray: branch constant alpha [-]; the join is the"
             " smallest I >= I_N with mu^2/(2n) = alphaBG",
-            "between the EKT values of mu^2/(2n) at I_freeze and at I_N"
-            " (< 2); not with `I_join`",
+            "between the smallest mu^2/(2n) of the law on its well-posed"
+            " window and its value at I_N (< 2); not with `I_join`",
             "1.9"
         },
         {
             "I_join",
             "BarkerGray: join [-]",
-            "I_N <= I_join < I_freeze; not with `alphaBG`",
+            "I_N <= I_join < I_freeze (JopForterrePouliquen: the end of"
+            " its well-posed window); not with `alphaBG`",
             "from `alphaBG`"
+        },
+        {
+            "interface",
+            "interFoam: the granular viscosity in cells the interface"
+            " cuts: `mixture` keeps interFoam's alpha-weighted mixture"
+            " (air viscosity mixed in), `alphaWeighted` divides the granular"
+            " stress by max(alpha, alphaSmall) so that the mixture carries"
+            " the full granular stress (OpenFOAM-muI's form)",
+            "`mixture`, `alphaWeighted`",
+            "`mixture`"
+        },
+        {
+            "alphaSmall",
+            "alphaWeighted: smallest alpha divided by [-]",
+            "0 < alphaSmall <= 1",
+            "0.01"
+        },
+        {
+            "alphaField",
+            "alphaWeighted: the granular phase fraction field",
+            "a volScalarField",
+            "`alpha.<phase>` (the enclosing dictionary's name)"
         },
         {
             "writeFields",

@@ -62,6 +62,14 @@ Foam::granularRheology::outputFieldFileNames
 const Foam::word Foam::granularRheology::coeffsName("granularMuICoeffs");
 
 
+const Foam::Enum<Foam::granularRheology::interfaceType>
+Foam::granularRheology::interfaceTypeNames
+({
+    { interfaceType::mixture, "mixture" },
+    { interfaceType::alphaWeighted, "alphaWeighted" },
+});
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::granularRheology::granularRheology()
@@ -72,6 +80,9 @@ Foam::granularRheology::granularRheology()
     rho_(0),
     pMin_(0),
     pName_("p"),
+    interface_(interfaceType::mixture),
+    alphaSmall_(0.01),
+    alphaName_(),
     law_(),
     muRest_(0),
     reg_(),
@@ -87,6 +98,9 @@ Foam::granularRheology::granularRheology(const dictionary& viscosityProperties)
     rho_(0),
     pMin_(0),
     pName_("p"),
+    interface_(interfaceType::mixture),
+    alphaSmall_(0.01),
+    alphaName_(),
     law_(),
     muRest_(0),
     reg_(),
@@ -98,12 +112,79 @@ Foam::granularRheology::granularRheology(const dictionary& viscosityProperties)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::granularRheology::interfaceType
+Foam::granularRheology::readInterface(const dictionary& coeffs)
+{
+    const interfaceType deflt = interfaceType::mixture;
+    return ektIO::getEnum
+    (
+        coeffs,
+        "interface",
+        interfaceTypeNames,
+        "the granular viscosity in interface cells of interFoam",
+        &deflt
+    );
+}
+
+
+const Foam::HashTable<Foam::string>& Foam::granularRheology::peerKeywords()
+{
+    static const HashTable<string> table
+    ({
+        {"mus", "mu_s (law JopForterrePouliquen)"},
+        {"mud", "mu_2 (law JopForterrePouliquen)"},
+        {"I0", "I_0 (law JopForterrePouliquen)"},
+        {"muInf", "mu_inf (law JopForterrePouliquen)"},
+        {"dg", "d (grain diameter [m])"},
+        {"rhog",
+            "rho_p (the density in I = gammaDot d/sqrt(p/rho_p); the bulk"
+            " density is the phase's rho)"},
+        {"alphaReg", "lowIRegularisation BarkerGray; alphaBG"},
+        {"rhoAir",
+            "nothing (the air's hydrostatic pressure is negligible with"
+            " hRef at the top of the domain; remove it)"},
+        {"rmHydAirP", "nothing (see rhoAir; remove it)"},
+    });
+    return table;
+}
+
+
+void Foam::granularRheology::checkPeerKeywords(const dictionary& coeffs)
+{
+    const HashTable<string>& peer = peerKeywords();
+    OStringStream hints;
+    label nFound = 0;
+    for (const word& key : coeffs.sortedToc())
+    {
+        const auto iter = peer.cfind(key);
+        if (iter.found() && !ektIO::find(coeffs, "law"))
+        {
+            hints << "    '" << key << "' -> " << iter.val().c_str() << nl;
+            ++nFound;
+        }
+    }
+    if (nFound)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "These look like OpenFOAM-muI coefficients (muI/muIreg),"
+            << " not granularMuI's: entry 'law' is missing and" << nl
+            << hints.str().c_str()
+            << "    Add law JopForterrePouliquen, rename as above and set"
+            << " regularisation cap (nuMax, nuMin) and interface"
+            << " alphaWeighted (alphaSmall), or convert the case with"
+            << " `ektfoam convert-muI CASE`" << nl
+            << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+}
+
+
 Foam::wordList Foam::granularRheology::coreKeywords()
 {
     return wordList
     ({
         "d", "rho_p", "rho", "law", "pressure", "pMin", "regularisation",
-        "writeFields"
+        "writeFields", "interface"
     });
 }
 
@@ -115,6 +196,8 @@ void Foam::granularRheology::readSelectors
     word& regName
 ) const
 {
+    checkPeerKeywords(coeffs);
+
     lawName = muILaw::readName(coeffs);
     regName = granularRegularisation::readName(coeffs);
     const muILaws::lowIBarkerGray::lowIType lowI =
@@ -124,13 +207,21 @@ void Foam::granularRheology::readSelectors
     legal.insert(muILaw::keywords(lawName));
     legal.insert(granularRegularisation::keywords(regName));
     legal.insert(muILaws::lowIBarkerGray::keywords(lowI));
+    const interfaceType iface = readInterface(coeffs);
+    if (iface == interfaceType::alphaWeighted)
+    {
+        legal.insert("alphaSmall");
+        legal.insert("alphaField");
+    }
     ektIO::checkKeywords
     (
         coeffs,
         legal,
+        peerKeywords(),
         "law " + lawName + ", regularisation " + regName
       + ", lowIRegularisation "
       + muILaws::lowIBarkerGray::lowITypeNames[lowI]
+      + ", interface " + interfaceTypeNames[iface]
     );
 }
 
@@ -258,9 +349,19 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
 {
     if (!viscosityProperties.isDict(coeffsName))
     {
+        const bool peer =
+            viscosityProperties.isDict("muICoeffs")
+         || viscosityProperties.isDict("muIregCoeffs");
         FatalIOErrorInFunction(viscosityProperties)
             << "Missing required sub-dictionary '" << coeffsName
-            << "' of transportModel granularMuI" << nl
+            << "' of transportModel granularMuI"
+            << (
+                   peer
+                 ? " (found OpenFOAM-muI's muICoeffs/muIregCoeffs: convert"
+                   " the case with `ektfoam convert-muI CASE`)"
+                 : ""
+               )
+            << nl
             << "    in dictionary " << viscosityProperties.name() << nl
             << exit(FatalIOError);
     }
@@ -296,6 +397,25 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
     );
     const word pName(ektIO::getWordOrDefault(coeffs, "pressure", "p"));
 
+    // Interface treatment (interFoam)
+    const interfaceType iface = readInterface(coeffs);
+    scalar alphaSmall = 0.01;
+    word alphaName("alpha." + viscosityProperties.dictName());
+    if (iface == interfaceType::alphaWeighted)
+    {
+        alphaSmall = ektIO::getScalarOrDefault
+        (
+            coeffs,
+            "alphaSmall",
+            dimless,
+            ektIO::range(0, false, 1, true),
+            "smallest phase fraction the granular stress is divided by"
+            " (interface alphaWeighted) [-]",
+            alphaSmall
+        );
+        alphaName = ektIO::getWordOrDefault(coeffs, "alphaField", alphaName);
+    }
+
     // Optional output: the names now, whether the law defines them below
     const FixedList<bool, nOutputFields> write(readWriteFields(coeffs));
 
@@ -318,6 +438,9 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
     rho_ = rho;
     pMin_ = pMin;
     pName_ = pName;
+    interface_ = iface;
+    alphaSmall_ = alphaSmall;
+    alphaName_ = alphaName;
     law_ = std::move(law);
     reg_ = std::move(reg);
     write_ = write;
@@ -339,7 +462,8 @@ void Foam::granularRheology::evaluate
     UList<scalar>* alphaPtr,
     UList<scalar>* LPtr,
     label& nCap,
-    label& nFloor
+    label& nFloor,
+    const UList<scalar>* phaseAlpha
 ) const
 {
     const label n = p.size();
@@ -363,6 +487,17 @@ void Foam::granularRheology::evaluate
     for (label i = 0; i < n; ++i)
     {
         nu[i] = max(mu[i], muRest_)*pPa[i]*rRho;
+    }
+    if (phaseAlpha)
+    {
+        // interface alphaWeighted: the mixture alpha nu carries the full
+        // granular stress where the interface cuts a cell
+        const UList<scalar>& a = *phaseAlpha;
+        const scalar aSmall = alphaSmall_;
+        for (label i = 0; i < n; ++i)
+        {
+            nu[i] /= (a[i] > aSmall) ? a[i] : aSmall;   // NaN -> alphaSmall
+        }
     }
     reg_->nu(nu, gammaDot, nu, nCap, nFloor);
 }
@@ -416,7 +551,12 @@ void Foam::granularRheology::writeInfo(Ostream& os) const
     reg_->writeInfo(os);
     os  << nl << "    d " << d_ << " m, rho_p " << rhoP_ << " kg/m3, rho "
         << rho_ << " kg/m3, pMin " << pMin_ << " Pa, pressure " << pName_
-        << nl << "    writeFields (";
+        << nl << "    interface " << interfaceTypeNames[interface_];
+    if (interface_ == interfaceType::alphaWeighted)
+    {
+        os  << " (stress / max(" << alphaName_ << ", " << alphaSmall_ << "))";
+    }
+    os  << nl << "    writeFields (";
     bool first = true;
     for (label f = 0; f < nOutputFields; ++f)
     {

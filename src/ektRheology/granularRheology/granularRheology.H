@@ -108,6 +108,20 @@ public:
     //- Name of the coefficients sub-dictionary
     static const word coeffsName;
 
+    //- The interface treatments (keyword interface)
+    enum class interfaceType
+    {
+        mixture,
+        alphaWeighted
+    };
+
+    //- Their names: mixture alphaWeighted
+    static const Enum<interfaceType> interfaceTypeNames;
+
+    //- OpenFOAM-muI's keywords and what replaces each (the hints of the
+    //- keyword check)
+    static const HashTable<string>& peerKeywords();
+
     //- One row of the keyword reference of granularMuICoeffs
     struct keywordDoc
     {
@@ -144,6 +158,12 @@ private:
         //- Name of the pressure field
         word pName_;
 
+        //- Interface treatment, its alpha floor and the phase fraction
+        //- field (alphaWeighted)
+        interfaceType interface_;
+        scalar alphaSmall_;
+        word alphaName_;
+
         //- The mu(I) curve
         autoPtr<muILaw> law_;
 
@@ -169,6 +189,13 @@ private:
             word& lawName,
             word& regName
         ) const;
+
+        //- The keyword interface (default mixture)
+        static interfaceType readInterface(const dictionary& coeffs);
+
+        //- FatalIOError naming the replacements when coeffs holds
+        //- OpenFOAM-muI's keywords and no law (pasted peer coefficients)
+        static void checkPeerKeywords(const dictionary& coeffs);
 
         //- The bulk density: from coeffs or the enclosing dictionary
         //- (interFoam's phase), once, and equal if given in both
@@ -259,6 +286,22 @@ public:
                 return pName_;
             }
 
+            interfaceType interface() const
+            {
+                return interface_;
+            }
+
+            scalar alphaSmall() const
+            {
+                return alphaSmall_;
+            }
+
+            //- The granular phase fraction field (interface alphaWeighted)
+            const word& alphaName() const
+            {
+                return alphaName_;
+            }
+
             //- The mu(I) law in use (with the low-I branch, if any)
             const muILaw& law() const
             {
@@ -289,7 +332,9 @@ public:
             //- sanitised in place (negative or NaN -> 0).  I, mu and pPa are
             //- work (and output) lists of the same size; alphaPtr and LPtr
             //- are filled when set.  Cells at the cap/floor are added to
-            //- nCap, nFloor.
+            //- nCap, nFloor.  With phaseAlpha set (interface alphaWeighted)
+            //- the stress is divided by max(phaseAlpha, alphaSmall) before
+            //- the regularisation.
             void evaluate
             (
                 const UList<scalar>& p,
@@ -302,7 +347,8 @@ public:
                 UList<scalar>* alphaPtr,
                 UList<scalar>* LPtr,
                 label& nCap,
-                label& nFloor
+                label& nFloor,
+                const UList<scalar>* phaseAlpha = nullptr
             ) const;
 
             //- Well-posedness (Barker et al. 2015) of the unregularised

@@ -39,9 +39,16 @@ namespace muILaws
 {
     defineTypeNameAndDebug(JopForterrePouliquen, 0);
     addToRunTimeSelectionTable(muILaw, JopForterrePouliquen, dictionary);
-    addMuILawKeywords(JopForterrePouliquen, {"mu_s", "mu_2", "I_0"});
+    addMuILawKeywords
+    (
+        JopForterrePouliquen,
+        {"mu_s", "mu_2", "I_0", "mu_inf"}
+    );
 }
 }
+
+
+const Foam::scalar Foam::muILaws::JopForterrePouliquen::searchEndI = 1e3;
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -84,6 +91,18 @@ Foam::muILaws::JopForterrePouliquen::JopForterrePouliquen
             ektIO::range::gt(0),
             "inertial number scale [-]"
         )
+    ),
+    muInf_
+    (
+        ektIO::getScalarOrDefault
+        (
+            coeffs,
+            "mu_inf",
+            dimless,
+            ektIO::range::ge(0),
+            "high-I term of Barker & Gray (2017) [-]",
+            0
+        )
     )
 {}
 
@@ -108,9 +127,10 @@ void Foam::muILaws::JopForterrePouliquen::evaluate
     }
 
     const scalar dmu = mu2_ - muS_;
+    const scalar mI = muInf_;
     forAll(I, i)
     {
-        mu[i] = muS_ + dmu*I[i]/(I[i] + I0_);
+        mu[i] = muS_ + (dmu + mI*I[i])*I[i]/(I[i] + I0_);
     }
 }
 
@@ -119,6 +139,10 @@ void Foam::muILaws::JopForterrePouliquen::writeInfo(Ostream& os) const
 {
     os  << typeName << ": mu_s " << muS_ << ", mu_2 " << mu2_
         << ", I_0 " << I0_;
+    if (muInf_ > 0)
+    {
+        os  << ", mu_inf " << muInf_;
+    }
 }
 
 

@@ -29,12 +29,17 @@ Class
     Foam::muILaws::JopForterrePouliquen
 
 Description
-    The mu(I) law of Jop, Forterre & Pouliquen (2006):
+    The mu(I) law of Jop, Forterre & Pouliquen (2006), with the optional
+    high-I term of Barker & Gray (2017, eq. 6.2) that makes it well posed at
+    large I (mu_inf > 0):
     \verbatim
-        mu(I) = mu_s + (mu_2 - mu_s)/(1 + I_0/I)
-              = mu_s + (mu_2 - mu_s) I/(I + I_0)     (mu(0) = mu_s)
-        d mu/d ln I = (mu_2 - mu_s) I I_0/(I + I_0)^2
+        mu(I) = (mu_s I_0 + mu_2 I + mu_inf I^2)/(I + I_0)
+              = mu_s + (mu_2 - mu_s) I/(I + I_0)     (mu_inf = 0; mu(0) = mu_s)
+        d mu/d ln I = I ((mu_2 - mu_s) I_0 + mu_inf I (I + 2 I_0))/(I + I_0)^2
     \endverbatim
+    With lowIRegularisation BarkerGray the low-I branch of Barker & Gray
+    (2017) is joined to it C1 (see lowIBarkerGray; the search for the
+    well-posed window ends at I = searchEndI = 1e3).
     The law defines no volume fraction and no correlation length: the
     viscosity model refuses writeFields (alpha) and (L) with this law at
     read time (no placeholder value is ever written).
@@ -46,14 +51,20 @@ Usage
         mu_s    0.38;     // static friction coefficient [-], mu_s > 0
         mu_2    0.64;     // limiting friction coefficient [-], mu_2 > mu_s
         I_0     0.279;    // inertial number scale [-], I_0 > 0
+        mu_inf  0;        // optional: high-I term [-], >= 0 (default 0)
     \endverbatim
-    All three are required (glass beads values of the reference shown).
+    mu_s, mu_2 and I_0 are required (glass beads values of the reference
+    shown).  OpenFOAM-muI's muIreg is this law with mu_inf and
+    lowIRegularisation BarkerGray.
 
     Reference:
     \verbatim
         Jop, P., Forterre, Y., & Pouliquen, O. (2006).
         A constitutive law for dense granular flows.
         Nature, 441, 727-730.  doi:10.1038/nature04801
+        Barker, T., & Gray, J. M. N. T. (2017).  Partial regularisation of
+        the incompressible mu(I)-rheology for granular flow.
+        J. Fluid Mech. 828, 5-32.  doi:10.1017/jfm.2017.428
     \endverbatim
 
 SourceFiles
@@ -92,11 +103,17 @@ class JopForterrePouliquen
         //- Inertial number scale
         scalar I0_;
 
+        //- High-I term of Barker & Gray (2017) (0: the law of Jop et al.)
+        scalar muInf_;
+
 
 public:
 
     //- Runtime type information
     TypeName("JopForterrePouliquen");
+
+    //- Upper end of the search for the well-posed window (BarkerGray)
+    static const scalar searchEndI;
 
 
     // Constructors
@@ -128,13 +145,20 @@ public:
 
         virtual scalar mu(const scalar I) const
         {
-            return muS_ + (mu2_ - muS_)*I/(I + I0_);
+            return muS_ + ((mu2_ - muS_) + muInf_*I)*I/(I + I0_);
         }
 
         virtual scalar dmudlnI(const scalar I) const
         {
             const scalar den = I + I0_;
-            return (mu2_ - muS_)*I*I0_/(den*den);
+            return
+                I*((mu2_ - muS_)*I0_ + muInf_*I*(I + 2*I0_))/(den*den);
+        }
+
+        //- searchEndI: the law is defined for every I >= 0
+        virtual scalar wellPosedSearchEnd() const
+        {
+            return searchEndI;
         }
 
         virtual void evaluate

@@ -58,6 +58,8 @@ const Foam::scalar Foam::muILaws::lowIBarkerGray::defaultAlpha = 1.9;
 
 const Foam::scalar Foam::muILaws::lowIBarkerGray::ISearchMin = 1e-12;
 
+const Foam::label Foam::muILaws::lowIBarkerGray::nJoinSamples = 400;
+
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -120,19 +122,18 @@ namespace
 void Foam::muILaws::lowIBarkerGray::checkBase(const dictionary& coeffs) const
 {
     const muILaw& b = *base_;
-    const bool ekt = (b.theory() != nullptr);
 
-    if (!ekt)
+    if (!(b.wellPosedSearchEnd() > 0))
     {
         FatalIOErrorInFunction(coeffs)
             << "Entry 'lowIRegularisation' = BarkerGray is not legal with law "
             << b.lawName()
             << (b.hasRange() ? " (a user table, law user in the file)" : "")
-            << ": the low-I branch of Barker & Gray (2017) is joined to the"
-            << " EKT curve and is valid only with the laws EKTdirect,"
-            << " EKTtable and tableFile with an EKT table (law EKT in the"
-            << " file).  Use lowIRegularisation none (the default) with law "
-            << b.lawName() << nl
+            << ": the low-I branch of Barker & Gray (2017) is joined to a"
+            << " curve whose well-posed window it can locate: the laws"
+            << " EKTdirect, EKTtable, tableFile with an EKT table (law EKT in"
+            << " the file) and JopForterrePouliquen.  Use lowIRegularisation"
+            << " none (the default) with law " << b.lawName() << nl
             << "    in dictionary " << coeffs.name() << nl
             << exit(FatalIOError);
     }
@@ -214,6 +215,20 @@ void Foam::muILaws::lowIBarkerGray::findNeutral()
 
     ratioNeutral_ = baseRatio(INeutral_);
     ratioEnd_ = baseRatio(IWellPosedEnd_);
+
+    // The smallest mu^2/(2 n) on the window: at its upper end for EKT
+    // (decreasing), inside it for a closed form that is ill-posed again at
+    // high I (JopForterrePouliquen with mu_inf = 0: ratio -> 2 at both ends)
+    ratioMin_ = min(ratioNeutral_, ratioEnd_);
+    for (label j = 1; j < nJoinSamples; ++j)
+    {
+        ratioMin_ =
+            min
+            (
+                ratioMin_,
+                baseRatio(gridPoint(INeutral_, IWellPosedEnd_, j, nJoinSamples))
+            );
+    }
 }
 
 
@@ -224,7 +239,7 @@ Foam::scalar Foam::muILaws::lowIBarkerGray::joinForAlpha(const scalar a) const
         return INeutral_;
     }
 
-    const label n = 400;
+    const label n = nJoinSamples;
     const scalar lo = INeutral_;
     const scalar hi = IWellPosedEnd_;
 
@@ -233,7 +248,7 @@ Foam::scalar Foam::muILaws::lowIBarkerGray::joinForAlpha(const scalar a) const
     {
         ++k;
     }
-    // (ratio at hi = ratioEnd_ <= a: a crossing exists up to k = n)
+    // (a >= ratioMin_, the smallest sample: a crossing exists up to k = n)
     scalar IBelow = gridPoint(lo, hi, k - 1, n);
     scalar IAbove = gridPoint(lo, hi, k, n);
     bisectLnI
@@ -261,6 +276,7 @@ Foam::muILaws::lowIBarkerGray::lowIBarkerGray
     IWellPosedEnd_(0),
     ratioNeutral_(0),
     ratioEnd_(0),
+    ratioMin_(0),
     IJoin_(0),
     muJoin_(0),
     nJoin_(0),
@@ -271,8 +287,8 @@ Foam::muILaws::lowIBarkerGray::lowIBarkerGray
 {
     checkBase(coeffs);
 
-    // The wrapped law's own theory (checkBase: it has one)
-    IFreeze_ = base_->theory()->I_freeze();
+    // I_freeze of the wrapped law's theory, or a closed form's bound
+    IFreeze_ = base_->wellPosedSearchEnd();
 
     findNeutral();
 
@@ -322,18 +338,18 @@ Foam::muILaws::lowIBarkerGray::lowIBarkerGray
             coeffs,
             "alphaBG",
             dimless,
-            ektIO::range::closed(ratioEnd_, ratioNeutral_),
+            ektIO::range::closed(ratioMin_, ratioNeutral_),
             meaning.str(),
             defaultAlpha
         );
-        if (!hasAlpha && !(a >= ratioEnd_ && a <= ratioNeutral_))
+        if (!hasAlpha && !(a >= ratioMin_ && a <= ratioNeutral_))
         {
             ektIO::rangeError
             (
                 coeffs,
                 "alphaBG",
                 a,
-                ektIO::range::closed(ratioEnd_, ratioNeutral_).str("alphaBG")
+                ektIO::range::closed(ratioMin_, ratioNeutral_).str("alphaBG")
               + " (the default does not fit this material: give alphaBG"
                 " or I_join)",
                 meaning.str()

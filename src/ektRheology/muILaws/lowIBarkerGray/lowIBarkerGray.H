@@ -33,7 +33,10 @@ Description
     Gray (2017) joined to the EKT curve with continuous value and slope (C1),
     as derived in docs/wellposedness.md.  A decorator: it wraps the law
     selected by \c law (EKTdirect, EKTtable, or tableFile with an EKT
-    table), so every EKT law gets it through this one code path.
+    table), so every EKT law gets it through this one code path; the same
+    code joins it to JopForterrePouliquen (the closed form of Barker & Gray
+    2017 themselves, who join it C0 at I_N; here C1 at I_join, the window
+    searched up to I = 1e3 instead of I_freeze).
 
     Well-posedness (Barker, Schaeffer, Bohorquez & Gray 2015): with
     \verbatim
@@ -98,8 +101,8 @@ Description
     cap and none such cells get nuMax (nuLimit), as without the branch.
 
 Usage
-    In granularMuICoeffs, with law EKTdirect, EKTtable or tableFile (EKT
-    table):
+    In granularMuICoeffs, with law EKTdirect, EKTtable, tableFile (EKT
+    table) or JopForterrePouliquen:
     \verbatim
         lowIRegularisation  BarkerGray;   // none | BarkerGray (default none)
         alphaBG             1.9;          // optional: branch constant [-],
@@ -171,6 +174,9 @@ public:
     //- Lower end of the search for the neutral point
     static const scalar ISearchMin;
 
+    //- Samples in ln I of mu^2/(2 n) on [I_N, end of the window]
+    static const label nJoinSamples;
+
 
 private:
 
@@ -179,7 +185,8 @@ private:
         //- The wrapped (EKT) law
         autoPtr<muILaw> base_;
 
-        //- I_freeze = I(nu = 0.49) of the wrapped law's theory
+        //- I_freeze = I(nu = 0.49) of the wrapped law's theory, or the
+        //- closed form's search end (wellPosedSearchEnd)
         scalar IFreeze_;
 
         //- Neutral point I_N: C > 0 below, C <= 0 at I_N
@@ -191,6 +198,9 @@ private:
         //- mu^2/(2 n) of the wrapped law at I_N and at IWellPosedEnd_
         scalar ratioNeutral_;
         scalar ratioEnd_;
+
+        //- The smallest mu^2/(2 n) on the window (the smallest alphaBG)
+        scalar ratioMin_;
 
         //- The join
         scalar IJoin_;
@@ -210,7 +220,8 @@ private:
 
     // Private Member Functions
 
-        //- FatalIOError unless the wrapped law is an EKT law (has a theory)
+        //- FatalIOError unless the wrapped law has a search end (an EKT
+        //- law or JopForterrePouliquen)
         void checkBase(const dictionary& coeffs) const;
 
         //- C of the wrapped law at I
@@ -296,7 +307,7 @@ public:
             scalar I_belowMuS() const { return IBelowMuS_; }
 
             //- Legal range of alphaBG: [alphaMin, alphaMax]
-            scalar alphaMin() const { return ratioEnd_; }
+            scalar alphaMin() const { return ratioMin_; }
             scalar alphaMax() const { return ratioNeutral_; }
 
 

@@ -28,6 +28,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "muILaw.H"
+#include "ektTheory.H"
 #include "error.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -116,6 +117,13 @@ void Foam::muILaw::countOutOfRange
 {
     nBelow = 0;
     nAbove = 0;
+}
+
+
+Foam::scalar Foam::muILaw::wellPosedSearchEnd() const
+{
+    const ektTheory* t = theory();
+    return t ? t->I_freeze() : 0;
 }
 
 

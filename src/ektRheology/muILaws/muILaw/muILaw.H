@@ -188,6 +188,12 @@ public:
             return nullptr;
         }
 
+        //- Upper end of the search for the well-posed window of
+        //- lowIRegularisation BarkerGray: I_freeze for a law with a
+        //- theory, a closed form's own bound (JopForterrePouliquen), 0 for
+        //- a law the low-I branch cannot be joined to (a user's table)
+        virtual scalar wellPosedSearchEnd() const;
+
 
         // Per value
 

@@ -169,6 +169,31 @@ Foam::viscosityModels::granularMuI::lookupPressure(bool& kinematic) const
 }
 
 
+const Foam::volScalarField*
+Foam::viscosityModels::granularMuI::lookupPhaseAlpha() const
+{
+    if (rheology_.interface() != granularRheology::interfaceType::alphaWeighted)
+    {
+        return nullptr;
+    }
+    const fvMesh& mesh = U_.mesh();
+    const word& aName = rheology_.alphaName();
+    const volScalarField* aPtr = mesh.findObject<volScalarField>(aName);
+    if (!aPtr)
+    {
+        FatalErrorInFunction
+            << "granularMuI " << name_ << ": interface alphaWeighted needs"
+            << " the granular phase fraction '" << aName << "' (entry"
+            << " 'alphaField' of " << granularRheology::coeffsName
+            << ", default alpha.<phase>); it exists in interFoam only." << nl
+            << "    volScalarFields here: "
+            << flatOutput(mesh.sortedNames<volScalarField>()) << nl
+            << exit(FatalError);
+    }
+    return aPtr;
+}
+
+
 Foam::tmp<Foam::volScalarField>
 Foam::viscosityModels::granularMuI::calcNu() const
 {
@@ -211,7 +236,8 @@ Foam::viscosityModels::granularMuI::calcNu() const
         UList<scalar>& nuList,
         const label patchi,     // -1: internal field
         label& nCap,
-        label& nFloor
+        label& nFloor,
+        const UList<scalar>* phaseAlpha
     )
     {
         const label n = nuList.size();
@@ -230,7 +256,8 @@ Foam::viscosityModels::granularMuI::calcNu() const
             p, kinematic, gd, nuList, I, mu, pPa,
             wantAlpha ? &alpha : nullptr,
             wantL ? &L : nullptr,
-            nCap, nFloor
+            nCap, nFloor,
+            phaseAlpha
         );
 
         // Well-posedness of the unregularised curve: only when listed
@@ -280,6 +307,9 @@ Foam::viscosityModels::granularMuI::calcNu() const
     nBelow_ = 0;
     nAbove_ = 0;
 
+    // interface alphaWeighted: the granular phase fraction
+    const volScalarField* alphaPtr = lookupPhaseAlpha();
+
     // Internal field
     {
         const label n = mesh.nCells();
@@ -296,7 +326,8 @@ Foam::viscosityModels::granularMuI::calcNu() const
             nu.primitiveFieldRef(),
             -1,
             nCap_,
-            nFloor_
+            nFloor_,
+            alphaPtr ? &alphaPtr->primitiveField() : nullptr
         );
     }
 
@@ -318,7 +349,16 @@ Foam::viscosityModels::granularMuI::calcNu() const
           : tmp<scalarField>::New(n, rh.pMin())
         );
         label nc = 0, nf = 0;
-        evaluateList(tpPatch(), gdBf[patchi], nuBf[patchi], patchi, nc, nf);
+        evaluateList
+        (
+            tpPatch(),
+            gdBf[patchi],
+            nuBf[patchi],
+            patchi,
+            nc,
+            nf,
+            alphaPtr ? &alphaPtr->boundaryField()[patchi] : nullptr
+        );
     }
 
     return tnu;

@@ -65,7 +65,14 @@ Description
     dictionary is read (EKTtable builds its table then).
 
     In interFoam the model is the granular phase's (its nu field is named
-    nu1 or nu2 after the phase, written like nu).
+    nu1 or nu2 after the phase, written like nu).  interFoam mixes the
+    viscosities, mu_mix = alpha rho nu + (1 - alpha) rho_air nu_air, so a
+    cell the interface cuts carries only the fraction alpha of the granular
+    stress (interface mixture, the default).  interface alphaWeighted
+    divides the granular stress by max(alpha, alphaSmall) before the
+    regularisation (the form of OpenFOAM-muI, alexjarosch/OpenFOAM-muI):
+    the mixture then carries the full granular stress down to alpha =
+    alphaSmall; measured on the column collapse in docs/freeSurface.md.
 
     References:
     \verbatim
@@ -113,6 +120,9 @@ Usage
 
             lowIRegularisation none;  // none | BarkerGray (EKT laws)
             // BarkerGray: alphaBG 1.9;  or  I_join 0.06;
+
+            interface       mixture;  // interFoam: mixture | alphaWeighted
+            // alphaWeighted: alphaSmall 0.01; alphaField alpha.granular;
 
             writeFields     (I mu alpha);   // optional: I mu alpha L pressure
                                             // illPosed wellPosednessC
@@ -260,6 +270,10 @@ protected:
         //- none yet) and whether it is kinematic; FatalError for other
         //- dimensions or a field still missing once the time loop runs
         const volScalarField* lookupPressure(bool& kinematic) const;
+
+        //- The granular phase fraction with interface alphaWeighted
+        //- (FatalError when it does not exist), else nullptr
+        const volScalarField* lookupPhaseAlpha() const;
 
         //- Calculate and return the laminar viscosity (fills the optional
         //- fields and the counts)

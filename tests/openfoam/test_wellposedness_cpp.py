@@ -377,19 +377,14 @@ def test_bad_input(openfoam, tmp_path):
     reg = regularisation(ekt)
     num = lambda v: f"{v:.10g}"  # noqa: E731 - the messages print 10 digits
 
-    jop = gh.Model(law="JopForterrePouliquen", jop=(0.38, 0.64, 0.279), regularisation="none", reg={},
-                   write_fields=(), extra=BG)
-    msg = _fails(tmp_path, jop, "jop")
-    for frag in ["'lowIRegularisation'", "BarkerGray", "JopForterrePouliquen", "EKTdirect", "EKTtable",
-                 "tableFile with an EKT table"]:
-        assert frag in msg, (frag, msg)
-
     Iu = np.geomspace(1e-4, 1, 30)
     user = build_user_table(Iu, 0.38 + 0.26 / (1 + 0.279 / Iu), None, tolerance=1e-6, source="jop.csv")
     m = gh.Model(law="tableFile", regularisation="none", reg={}, write_fields=(),
                  extra=f'file "<constant>/ektTable"; {BG}')
     msg = _fails(tmp_path, m, "user", table=user)
-    assert "'lowIRegularisation'" in msg and "user table" in msg and "EKTdirect" in msg, msg
+    for frag in ["'lowIRegularisation'", "BarkerGray", "user table", "EKTdirect", "EKTtable",
+                 "tableFile with an EKT table", "JopForterrePouliquen"]:
+        assert frag in msg, (frag, msg)
 
     msg = _fails(tmp_path, model(extra="lowIRegularisation BarkerGrey;"), "name")
     for frag in ["'lowIRegularisation'", "BarkerGrey", "BarkerGray", "none"]:
@@ -441,3 +436,61 @@ def test_legal_alternatives_of_the_join(openfoam, tmp_path):
         assert consts["alpha"] == pytest.approx(ref.alpha, rel=1e-10)
         assert rel(rows[:, 5], ref.mu(I)) <= 1e-12
         assert np.all(criterion(rows[:, 5], rows[:, 6] / rows[:, 5]) <= 0)
+
+
+# --- JopForterrePouliquen with the branch (OpenFOAM-muI's muIreg) ---------------------------------
+
+def _jfp(I, ms, m2, I0, minf):
+    I = np.asarray(I, float)
+    mu = (ms * I0 + m2 * I + minf * I * I) / (I0 + I)
+    dmu = I * ((m2 - ms) * I0 + minf * I * (I + 2 * I0)) / (I0 + I) ** 2
+    return mu, dmu
+
+
+@pytest.mark.parametrize("mu_inf", [0.0, 0.05])
+def test_jop_barker_gray_c1_and_well_posed(openfoam, tmp_path, mu_inf):
+    """JFP + BarkerGray: the constants against an independent root-finding here (brentq on C and
+    on mu^2/(2 n) = 1.9), value and slope continuous at the join, C <= 0 from 1e-12 up to the
+    end of the law's well-posed window (recomputed from the printed mu and d mu/d ln I)."""
+    from scipy.optimize import brentq
+
+    ms, m2, I0 = 0.38, 0.65, 0.3
+    extra = f"{BG} mu_inf {mu_inf};"
+    m = gh.Model(law="JopForterrePouliquen", jop=(ms, m2, I0), regularisation="none", reg={},
+                 write_fields=(), extra=extra)
+    consts, _, _ = wellposedness(tmp_path, m, [1e-3], name=f"c{mu_inf}")
+
+    def C(lnI):
+        mu, d = _jfp(math.exp(lnI), ms, m2, I0, mu_inf)
+        return float(criterion(mu, d / mu))
+
+    def ratio(lnI):
+        mu, d = _jfp(math.exp(lnI), ms, m2, I0, mu_inf)
+        return float(mu**3 / (2 * d)) - 1.9
+
+    I_N = math.exp(brentq(C, math.log(1e-6), math.log(0.05), xtol=1e-15, rtol=1e-15))
+    I_j = math.exp(brentq(ratio, math.log(I_N), math.log(0.05), xtol=1e-15, rtol=1e-15))
+    mu_j, d_j = _jfp(I_j, ms, m2, I0, mu_inf)
+    n_j = d_j / mu_j
+    assert consts["I_neutral"] == pytest.approx(I_N, rel=1e-9)
+    assert consts["I_join"] == pytest.approx(I_j, rel=1e-9)
+    assert consts["alpha"] == pytest.approx(mu_j**2 / (2 * n_j), rel=1e-9)
+    assert consts["log_A"] == pytest.approx(math.log(I_j) + 1 / (2 * n_j), rel=1e-9)
+
+    # the end of the window: C > 0 again at high I without mu_inf; found by sampling here
+    I_hi = np.geomspace(I_j, 1e3, 4001)
+    mu_hi, d_hi = _jfp(I_hi, ms, m2, I0, mu_inf)
+    bad = np.nonzero(criterion(mu_hi, d_hi / mu_hi) > 0)[0]
+    I_end = float(I_hi[bad[0] - 1]) if bad.size else 1e3
+    I = np.concatenate([np.geomspace(1e-12, I_end, 600), [I_j * (1 - 1e-9), I_j, I_j * (1 + 1e-9)]])
+    d = derivatives(tmp_path, m, I, name=f"d{mu_inf}")
+    Cr = criterion(d["mu"], d["dmu_dlnI"] / d["mu"])
+    assert np.all(Cr <= 1e-14), (I[Cr > 1e-14], Cr[Cr > 1e-14])
+    below, at, above = d["mu"][-3:]
+    assert abs(below - at) <= 1e-8 * at and abs(above - at) <= 1e-8 * at
+    sb, sa = d["dmu_dlnI"][-3], d["dmu_dlnI"][-1]
+    assert abs(sb - sa) <= 1e-7 * sa
+    # above the join the law itself
+    keep = I[:-3] > I_j
+    assert rel(d["mu"][:-3][keep], _jfp(I[:-3][keep], ms, m2, I0, mu_inf)[0]) <= 1e-13
+    assert consts["I_neutral"] < I_j

@@ -29,6 +29,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "ektfoam.cases.convert_muI",
         "convert an OpenFOAM-muI case (muI, muIreg) into an ektFoam granularMuI case",
     ),
+    "peer-comparison": (
+        "ektfoam.studies.peer_comparison",
+        "paired alternating interFoam runs of column-collapse cases (front, height, air speed, steps, wall)",
+    ),
     "advise": ("ektfoam.advise", "report the I range a case visits and the cheapest adequate law"),
     "bench": ("ektfoam.studies.bench", "whole-case speed/accuracy trade study"),
     "table-study": ("ektfoam.studies.table_sizes", "table node count and memory versus certified error (docs)"),

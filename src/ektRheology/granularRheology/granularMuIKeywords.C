@@ -235,7 +235,8 @@ Foam::granularRheology::keywordReference()
             " stress by max(alpha, alphaSmall) so that the mixture carries"
             " the full granular stress (OpenFOAM-muI's form)",
             "`mixture`, `alphaWeighted`",
-            "`mixture`"
+            "`alphaWeighted` in an interFoam phase (transportProperties"
+            " lists `phases`), else `mixture`"
         },
         {
             "alphaSmall",

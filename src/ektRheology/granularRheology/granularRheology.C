@@ -113,9 +113,19 @@ Foam::granularRheology::granularRheology(const dictionary& viscosityProperties)
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::granularRheology::interfaceType
-Foam::granularRheology::readInterface(const dictionary& coeffs)
+Foam::granularRheology::readInterface
+(
+    const dictionary& viscosityProperties,
+    const dictionary& coeffs
+)
 {
-    const interfaceType deflt = interfaceType::mixture;
+    // alphaWeighted in a phase of a two-phase mixture (the dictionary
+    // above lists 'phases'): measured better on the column collapse
+    // (docs/freeSurface.md); mixture elsewhere (no interface)
+    const interfaceType deflt =
+        viscosityProperties.parent().found("phases", keyType::LITERAL)
+      ? interfaceType::alphaWeighted
+      : interfaceType::mixture;
     return ektIO::getEnum
     (
         coeffs,
@@ -184,13 +194,24 @@ Foam::wordList Foam::granularRheology::coreKeywords()
     return wordList
     ({
         "d", "rho_p", "rho", "law", "pressure", "pMin", "regularisation",
-        "writeFields", "interface"
+        "writeFields"
     });
+}
+
+
+Foam::wordList Foam::granularRheology::interfaceKeywords(const interfaceType t)
+{
+    if (t == interfaceType::alphaWeighted)
+    {
+        return wordList({"interface", "alphaSmall", "alphaField"});
+    }
+    return wordList({"interface"});
 }
 
 
 void Foam::granularRheology::readSelectors
 (
+    const dictionary& viscosityProperties,
     const dictionary& coeffs,
     word& lawName,
     word& regName
@@ -207,12 +228,8 @@ void Foam::granularRheology::readSelectors
     legal.insert(muILaw::keywords(lawName));
     legal.insert(granularRegularisation::keywords(regName));
     legal.insert(muILaws::lowIBarkerGray::keywords(lowI));
-    const interfaceType iface = readInterface(coeffs);
-    if (iface == interfaceType::alphaWeighted)
-    {
-        legal.insert("alphaSmall");
-        legal.insert("alphaField");
-    }
+    const interfaceType iface = readInterface(viscosityProperties, coeffs);
+    legal.insert(interfaceKeywords(iface));
     ektIO::checkKeywords
     (
         coeffs,
@@ -368,7 +385,7 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
     const dictionary& coeffs = viscosityProperties.subDict(coeffsName);
 
     word lawName, regName;
-    readSelectors(coeffs, lawName, regName);
+    readSelectors(viscosityProperties, coeffs, lawName, regName);
 
     // Grains and bulk
     const scalar d = ektIO::getScalar
@@ -398,7 +415,7 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
     const word pName(ektIO::getWordOrDefault(coeffs, "pressure", "p"));
 
     // Interface treatment (interFoam)
-    const interfaceType iface = readInterface(coeffs);
+    const interfaceType iface = readInterface(viscosityProperties, coeffs);
     scalar alphaSmall = 0.01;
     word alphaName("alpha." + viscosityProperties.dictName());
     if (iface == interfaceType::alphaWeighted)

@@ -185,13 +185,20 @@ private:
         //- keywords are legal), then any keyword outside those refused
         void readSelectors
         (
+            const dictionary& viscosityProperties,
             const dictionary& coeffs,
             word& lawName,
             word& regName
         ) const;
 
-        //- The keyword interface (default mixture)
-        static interfaceType readInterface(const dictionary& coeffs);
+        //- The keyword interface: default alphaWeighted in a phase of a
+        //- two-phase mixture (the enclosing dictionary lists 'phases'),
+        //- mixture elsewhere
+        static interfaceType readInterface
+        (
+            const dictionary& viscosityProperties,
+            const dictionary& coeffs
+        );
 
         //- FatalIOError naming the replacements when coeffs holds
         //- OpenFOAM-muI's keywords and no law (pasted peer coefficients)
@@ -225,6 +232,9 @@ public:
     //- The keywords granularRheology itself reads (the laws and the
     //- regularisations add theirs)
     static wordList coreKeywords();
+
+    //- The keywords of the interface treatment t (interface included)
+    static wordList interfaceKeywords(const interfaceType t);
 
     //- The keyword reference: every keyword of the model and its built-in
     //- laws and regularisations, in the order of docs/configuration.md

@@ -202,6 +202,21 @@ namespace
                 joined(bgType::keywords(bgType::lowITypeNames.get(t))).c_str()
             );
         }
+        for (const word& t : granularRheology::interfaceTypeNames.sortedToc())
+        {
+            std::printf
+            (
+                "# interface %s: %s\n",
+                t.c_str(),
+                joined
+                (
+                    granularRheology::interfaceKeywords
+                    (
+                        granularRheology::interfaceTypeNames.get(t)
+                    )
+                ).c_str()
+            );
+        }
     }
 
     //- The constants of the table-file format

@@ -36,6 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import CommandError
+from .read import dictionary
 
 __all__ = ["Conversion", "convert_case", "convert_transport", "PEER_MODELS"]
 
@@ -189,19 +190,19 @@ phases          ({" ".join(phases)});
     granularMuICoeffs
     {{
         law             JopForterrePouliquen;
-        mu_s            {_fmt(c['mus'])};   // mus
-        mu_2            {_fmt(c['mud'])};   // mud
-        I_0             {_fmt(c['I0'])};   // I0{mu_inf}{reg}
-        d               {_fmt(c['dg'])};   // dg: grain diameter [m]
-        rho_p           {_fmt(c['rhog'])};   // rhog: the density in I [kg/m3]; the bulk density
+        mu_s            {_fmt(c["mus"])};   // mus
+        mu_2            {_fmt(c["mud"])};   // mud
+        I_0             {_fmt(c["I0"])};   // I0{mu_inf}{reg}
+        d               {_fmt(c["dg"])};   // dg: grain diameter [m]
+        rho_p           {_fmt(c["rhog"])};   // rhog: the density in I [kg/m3]; the bulk density
                                     // (stress -> kinematic) is this phase's rho below
         pressure        p;          // interFoam's p [Pa]
-        pMin            {_fmt(c['pMin'])};   // pMin [Pa]
+        pMin            {_fmt(c["pMin"])};   // pMin [Pa]
         regularisation  cap;        // OpenFOAM-muI: max(min(nu, nuMax), nuMin)
-        nuMax           {_fmt(c['nuMax'])};   // [m2/s]
-        nuMin           {_fmt(c['nuMin'])};   // [m2/s]
+        nuMax           {_fmt(c["nuMax"])};   // [m2/s]
+        nuMin           {_fmt(c["nuMin"])};   // [m2/s]
         interface       alphaWeighted;  // alphaSmall: stress / max(alpha.{phase}, alphaSmall)
-        alphaSmall      {_fmt(c['alphaSmall'])};
+        alphaSmall      {_fmt(c["alphaSmall"])};
         alphaField      alpha.{phase};
     }}
     rho             {_fmt(rho)};   // bulk density [kg/m3]
@@ -239,8 +240,6 @@ def _convert_controldict(text: str) -> str:
 
 def convert_case(case: Path, output: Path, *, overwrite: bool = False) -> Conversion:
     """Copy the OpenFOAM-muI case ``case`` to ``output`` as an ektFoam case (see the module)."""
-    from foamlib import FoamFile
-
     case, output = Path(case).resolve(), Path(output).resolve()
     tp = case / "constant" / "transportProperties"
     cd = case / "system" / "controlDict"
@@ -252,8 +251,8 @@ def convert_case(case: Path, output: Path, *, overwrite: bool = False) -> Conver
     if output.exists() and not overwrite:
         raise CommandError(f"{output} exists (remove it or pass --force)")
     try:
-        props = FoamFile(tp).as_dict()
-    except Exception as exc:  # noqa: BLE001 - foamlib raises parser-specific errors
+        props = dictionary(tp)
+    except Exception as exc:
         raise CommandError(f"{tp}: cannot parse ({exc})") from exc
     conv = convert_transport(props)
     cd_text = _convert_controldict(cd.read_text())

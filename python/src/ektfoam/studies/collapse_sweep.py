@@ -48,6 +48,8 @@ class SweepRun:
     height: float = math.nan  #: final H/L0
     cells: int = 0
     message: str = ""
+    back_cells: float = math.nan  #: largest backward move of the front between written times [cells]
+    steps: int = 0  #: solver time steps
 
 
 def run_one(src: Path, dst: Path, a: float, cells: int | None, parallel: bool = False) -> SweepRun:
@@ -68,6 +70,11 @@ def run_one(src: Path, dst: Path, a: float, cells: int | None, parallel: bool = 
         dep = cc.analyse(dst)
         out.runout, out.height = dep.runout, dep.final_height
         out.cells = _ncells(dst)
+        f = np.asarray(dep.front)
+        out.back_cells = float(np.max(np.maximum.accumulate(f) - f) / dep.column.dx)
+        log = dst / "log.interFoam"
+        if log.is_file():
+            out.steps = log.read_text(errors="replace").count("\nTime = ")
     except (FileNotFoundError, ValueError) as exc:
         out.message = str(exc)
     if proc.returncode != 0 and not out.message:

@@ -216,18 +216,26 @@ void Foam::muILaws::lowIBarkerGray::findNeutral()
     ratioNeutral_ = baseRatio(INeutral_);
     ratioEnd_ = baseRatio(IWellPosedEnd_);
 
-    // The smallest mu^2/(2 n) on the window: at its upper end for EKT
-    // (decreasing), inside it for a closed form that is ill-posed again at
-    // high I (JopForterrePouliquen with mu_inf = 0: ratio -> 2 at both ends)
-    ratioMin_ = min(ratioNeutral_, ratioEnd_);
-    for (label j = 1; j < nJoinSamples; ++j)
+    // The smallest legal alphaBG.  EKT laws: the value at I_freeze (as the
+    // Python reference, docs/wellposedness.md).  A closed form that is
+    // ill-posed again at high I (JopForterrePouliquen with mu_inf = 0, where
+    // mu^2/(2 n) -> 2 at both ends of the window): the smallest sample
+    ratioMin_ = ratioEnd_;
+    if (!base_->theory())
     {
-        ratioMin_ =
-            min
-            (
-                ratioMin_,
-                baseRatio(gridPoint(INeutral_, IWellPosedEnd_, j, nJoinSamples))
-            );
+        ratioMin_ = min(ratioNeutral_, ratioEnd_);
+        for (label j = 1; j < nJoinSamples; ++j)
+        {
+            ratioMin_ =
+                min
+                (
+                    ratioMin_,
+                    baseRatio
+                    (
+                        gridPoint(INeutral_, IWellPosedEnd_, j, nJoinSamples)
+                    )
+                );
+        }
     }
 }
 

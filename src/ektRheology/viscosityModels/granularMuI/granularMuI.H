@@ -68,9 +68,9 @@ Description
     nu1 or nu2 after the phase, written like nu).  interFoam mixes the
     viscosities, mu_mix = alpha rho nu + (1 - alpha) rho_air nu_air, so a
     cell the interface cuts carries only the fraction alpha of the granular
-    stress (interface mixture, the default).  interface alphaWeighted
-    divides the granular stress by max(alpha, alphaSmall) before the
-    regularisation (the form of OpenFOAM-muI, alexjarosch/OpenFOAM-muI):
+    stress (interface mixture).  interface alphaWeighted (the default in an
+    interFoam phase) divides the granular stress by max(alpha, alphaSmall)
+    before the regularisation (the form of OpenFOAM-muI, alexjarosch/OpenFOAM-muI):
     the mixture then carries the full granular stress down to alpha =
     alphaSmall; measured on the column collapse in docs/freeSurface.md.
 
@@ -121,7 +121,7 @@ Usage
             lowIRegularisation none;  // none | BarkerGray (EKT laws)
             // BarkerGray: alphaBG 1.9;  or  I_join 0.06;
 
-            interface       mixture;  // interFoam: mixture | alphaWeighted
+            interface       alphaWeighted;  // interFoam: alphaWeighted | mixture
             // alphaWeighted: alphaSmall 0.01; alphaField alpha.granular;
 
             writeFields     (I mu alpha);   // optional: I mu alpha L pressure
@@ -166,6 +166,7 @@ Usage
         mu_s | JopForterrePouliquen: static friction [-] | > 0 | required for it
         mu_2 | JopForterrePouliquen: limiting friction [-] | > mu_s | required for it
         I_0 | JopForterrePouliquen: inertial number scale [-] | > 0 | required for it
+        mu_inf | JopForterrePouliquen: high-I term of Barker & Gray (2017), mu = (mu_s I_0 + mu_2 I + mu_inf I^2)/(I_0 + I) [-] | >= 0 | 0
         pressure | name of the pressure field | a volScalarField in Pa or m2/s2 | p
         pMin | pressure floor [Pa] | > 0 | 1e-3
         regularisation | gammaDot -> 0 | Papanastasiou, additive, cap, none | required
@@ -173,9 +174,12 @@ Usage
         nuMin | cap: viscosity floor [m2/s] | > 0 | required for cap
         delta | additive: strain-rate scale [1/s] | > 0 | required for additive
         m | Papanastasiou: time scale [s] | > 0 | required for Papanastasiou
-        lowIRegularisation | well-posed low-I branch of Barker & Gray (2017), C1-joined to EKT | none, BarkerGray (EKTdirect, EKTtable, tableFile with an EKT table only) | none
-        alphaBG | BarkerGray: branch constant alpha [-]; the join is the smallest I >= I_N with mu^2/(2n) = alphaBG | between the EKT values of mu^2/(2n) at I_freeze and at I_N (< 2); not with I_join | 1.9
-        I_join | BarkerGray: join [-] | I_N <= I_join < I_freeze; not with alphaBG | from alphaBG
+        lowIRegularisation | well-posed low-I branch of Barker & Gray (2017), C1-joined to the law | none, BarkerGray (EKTdirect, EKTtable, tableFile with an EKT table, JopForterrePouliquen) | none
+        alphaBG | BarkerGray: branch constant alpha [-]; the join is the smallest I >= I_N with mu^2/(2n) = alphaBG | between the smallest mu^2/(2n) of the law on its well-posed window and its value at I_N (< 2); not with I_join | 1.9
+        I_join | BarkerGray: join [-] | I_N <= I_join < I_freeze (JopForterrePouliquen: the end of its well-posed window); not with alphaBG | from alphaBG
+        interface | interFoam: the granular viscosity in cells the interface cuts: mixture keeps interFoam's alpha-weighted mixture (air viscosity mixed in), alphaWeighted divides the granular stress by max(alpha, alphaSmall) so that the mixture carries the full granular stress (OpenFOAM-muI's form) | mixture, alphaWeighted | alphaWeighted in an interFoam phase (transportProperties lists phases), else mixture
+        alphaSmall | alphaWeighted: smallest alpha divided by [-] | 0 < alphaSmall <= 1 | 0.01
+        alphaField | alphaWeighted: the granular phase fraction field | a volScalarField | alpha.<phase> (the enclosing dictionary's name)
         writeFields | optional output fields | list of I mu alpha L pressure illPosed wellPosednessC | ()
     \endtable
     Dimensional quantities accept plain SI numbers or dimensioned entries

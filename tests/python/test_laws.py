@@ -127,3 +127,19 @@ def test_fit_rejects_bad_counts():
         fit_jop(m, 1e-3, 1, n_fit=3)
     with pytest.raises(ValueError, match="n_check"):
         fit_jop(m, 1e-3, 1, n_check=2.5)
+
+
+def test_fit_jop_warns_when_it_degenerates():
+    """Issue 17: EKT(0.7, 0.5) on [1e-3, 0.5] ran off to mu_2 ~ 9e11, I_0 ~ 3e12 silently."""
+    import warnings
+
+    from ektfoam import EKT
+    from ektfoam.laws import DegenerateFitWarning
+
+    with pytest.warns(DegenerateFitWarning, match="straight line"):
+        fit = fit_jop(EKT(0.7, 0.5), 1e-3, 0.5)
+    assert fit.degenerate and fit.I_0 > 100 * 0.5
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", DegenerateFitWarning)
+        good = fit_jop(EKT(0.7, 0.5), 1e-3, 5.0)
+    assert not good.degenerate and good.I_0 < 5.0

@@ -207,7 +207,7 @@ def fit_jop(curve: EKT, I_min: float, I_max: float, *, n_fit: int = 400, n_check
     Examples
     --------
     >>> from ektfoam import EKT
-    >>> fit = fit_jop(EKT(0.7, 0.5), 1e-3, 0.5)
+    >>> fit = fit_jop(EKT(0.7, 0.5), 1e-3, 5.0)
     >>> fit.max_rel_error < 0.05
     True
     """

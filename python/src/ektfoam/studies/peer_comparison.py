@@ -147,8 +147,35 @@ def _run_case(src: Path, dst: Path, env: dict[str, str]) -> Metrics:
     return metrics(dst, wall, (load0, os.getloadavg()[0]))
 
 
+def check(m: Metrics, reference: dict[str, float], rel_tol: float) -> list[tuple[str, float, float, str, bool]]:
+    """(quantity, value, reference, rule, passed) of a finished case against the peer's numbers.
+
+    front and height: within ``rel_tol`` of the reference; steps and air speed: at most the
+    reference's (the Done-when rules of docs/freeSurface.md).
+    """
+    rows = []
+    for q in ("front", "height"):
+        v, r = getattr(m, q), reference[q]
+        rows.append((q, v, r, f"|rel| <= {rel_tol:g} (is {v / r - 1:+.4f})", abs(v / r - 1) <= rel_tol))
+    for q in ("steps", "air_speed"):
+        v, r = float(getattr(m, q)), reference[q]
+        rows.append((q, v, r, "<= reference", v <= r))
+    return rows
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("cases", type=Path, nargs="+", help="interFoam cases (0.orig, blockMeshDict, setFieldsDict)")
+    parser.add_argument(
+        "--measure",
+        action="store_true",
+        help="only measure finished cases (no runs); with --reference, exit 1 when a check fails",
+    )
+    parser.add_argument(
+        "--reference",
+        type=Path,
+        default=None,
+        help="JSON with the peer's front, height, steps, air_speed and the tolerance rel_tol (with --measure)",
+    )
     parser.add_argument("--repeat", type=int, default=3, help="runs of each case, alternating (default 3)")
     parser.add_argument("--output", type=Path, default=Path("peer-comparison"), help="work folder and results")
     parser.add_argument(
@@ -156,7 +183,25 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
 
 
+def _measure(args: argparse.Namespace) -> int:
+    ref = json.loads(Path(args.reference).read_text()) if args.reference is not None else None
+    ok = True
+    for c in args.cases:
+        m = metrics(c)
+        print(
+            f"{c}: front {m.front:.4f} m, height {m.height:.4f} m, air speed {m.air_speed:.3f} m/s, "
+            f"steps {m.steps}, front moved back at most {m.back_cells:.2f} cells"
+        )
+        if ref is not None:
+            for q, v, r, rule, passed in check(m, ref, float(ref["rel_tol"])):
+                print(f"  {q:<10} {v:>10.4g}  reference {r:>10.4g}  {rule:<32} {'PASS' if passed else 'FAIL'}")
+                ok = ok and passed
+    return 0 if ok else 1
+
+
 def run(args: argparse.Namespace) -> int:
+    if args.measure:
+        return _measure(args)
     if args.repeat < 1:
         raise ValueError(f"--repeat {args.repeat}: must be >= 1")
     env = dict(os.environ)

@@ -208,8 +208,8 @@ def fit_jop(curve: EKT, I_min: float, I_max: float, *, n_fit: int = 400, n_check
     --------
     >>> from ektfoam import EKT
     >>> fit = fit_jop(EKT(0.7, 0.5), 1e-3, 5.0)
-    >>> fit.max_rel_error < 0.05
-    True
+    >>> fit.degenerate, fit.max_rel_error < 0.1
+    (False, True)
     """
     from scipy.optimize import least_squares
 

@@ -11,7 +11,7 @@ import pytest
 from ektfoam.cli import main
 
 
-def test_nonlocal_incline_writes_profile(tmp_path, capsys) -> None:
+def test_nonlocal_incline_writes_profile(tmp_path, capsys, check_identities) -> None:
     out = tmp_path / "run"
     rc = main(["nonlocal-incline", "--e-n", "0.7", "--mu-p", "0.5", "--theta", "26", "--h", "0.01",
                "--base", "jj:specularity=0.8,restitution=0.6", "--output", str(out)])
@@ -24,6 +24,10 @@ def test_nonlocal_incline_writes_profile(tmp_path, capsys) -> None:
     assert (out / "profile.png").stat().st_size > 10_000
     assert np.all(np.diff(data["y"]) > 0) and data["y"][0] == 0.0
     assert "surface velocity" in capsys.readouterr().out
+    # the file itself satisfies the balances (momentum, constitutive, energy) to 1e-6
+    from ektfoam.non_local.layers import Profile
+
+    check_identities(Profile.from_json(out / "profile.json"))
 
 
 def test_constant_density_option(tmp_path) -> None:

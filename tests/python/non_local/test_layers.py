@@ -11,50 +11,12 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import cumulative_simpson, simpson
+from scipy.integrate import simpson
 
-from ektfoam import EKT, theory
+from ektfoam import EKT
 from ektfoam.non_local import Grains, JohnsonJackson, NoSlipAdiabatic, couette, incline, incline_continued
-from ektfoam.non_local.layers import Profile
 
 G = 9.81
-
-
-def _tail_integral(y: np.ndarray, f: np.ndarray) -> np.ndarray:
-    """int_y^h f dy' on the profile's grid (Simpson)."""
-    c = cumulative_simpson(f, x=y, initial=0.0)
-    return c[-1] - c
-
-
-def _check_identities(prof: Profile, tol: float = 1e-6) -> None:
-    prm = prof.params
-    e_n, mu_p, d, rho_p = prm["e_n"], prm["mu_p"], prm["d"], prm["rho_p"]
-    th = math.radians(prm["theta_deg"])
-    rho_bal = prof.nu if prm["density"] == "variable" else np.full_like(prof.nu, prm["rho"] / rho_p)
-    w = _tail_integral(prof.y, rho_bal)
-    p_ref = rho_p * G * math.cos(th) * w
-    s_ref = rho_p * G * math.sin(th) * w
-    assert np.max(np.abs(prof.p - p_ref)) <= tol * np.max(p_ref)
-    assert np.max(np.abs(prof.s - s_ref)) <= tol * np.max(s_ref)
-    # constitutive relations (f1 from the returned nu; s with du/dy from the returned u)
-    f1 = np.asarray(theory.f1(prof.nu, e_n, mu_p))
-    assert np.max(np.abs(prof.p - rho_p * f1 * prof.T)) <= tol * np.max(prof.p)
-    f2 = np.asarray(theory.f2(prof.nu, e_n, mu_p))
-    assert np.max(np.abs(prof.s - rho_p * d * f2 * np.sqrt(prof.T) * prof.gamma_dot)) <= tol * np.max(prof.s)
-    # and gamma_dot is du/dy of the returned u: integrated (Simpson) ...
-    du = cumulative_simpson(prof.gamma_dot, x=prof.y, initial=0.0)
-    assert np.max(np.abs(prof.u - prof.u[0] - du)) <= tol * np.max(np.abs(prof.u))
-    # ... and differentiated (second-order differences: a looser sanity check of the same)
-    dudy = np.gradient(prof.u, prof.y, edge_order=2)
-    assert np.max(np.abs(prof.s - rho_p * d * f2 * np.sqrt(prof.T) * dudy)) <= 1e-4 * np.max(prof.s)
-    # integrated energy balance: production - dissipation = net flux in through the boundaries
-    net = simpson(prof.production - prof.dissipation, x=prof.y)
-    flux_in = prof.q[0] - prof.q[-1]
-    assert abs(net + flux_in) <= tol * simpson(prof.production, x=prof.y)
-    # Gamma = rho_p f3 T^3/2 / L, dimensionally
-    f3 = np.asarray(theory.f3(prof.nu, e_n, mu_p))
-    assert np.allclose(prof.dissipation, rho_p * f3 * prof.T**1.5 / prof.L, rtol=1e-9, atol=1e-12 * prof.dissipation.max())
-    assert np.all(np.isfinite(prof.u)) and np.all(prof.T > 0)
 
 
 CASES = [
@@ -68,16 +30,16 @@ CASES = [
 
 
 @pytest.mark.parametrize("e_n,mu_p,d,theta,hd,base", CASES)
-def test_incline_balances(e_n, mu_p, d, theta, hd, base) -> None:
+def test_incline_balances(e_n, mu_p, d, theta, hd, base, check_identities) -> None:
     g = Grains(e_n, mu_p, d, 2500.0)
     prof = incline(g, theta, hd * d, base)
-    _check_identities(prof)
+    check_identities(prof)
 
 
-def test_incline_constant_density_balances() -> None:
+def test_incline_constant_density_balances(check_identities) -> None:
     g = Grains(0.7, 0.5, 1e-3, 2500.0)
     prof = incline(g, 26.0, 0.02, JohnsonJackson(1.0, 0.7), density="constant", rho=1450.0)
-    _check_identities(prof)
+    check_identities(prof)
     # p = rho g cos(theta) (h - y) exactly
     assert np.allclose(prof.p, 1450.0 * G * math.cos(math.radians(26)) * (0.02 - prof.y), rtol=1e-7, atol=1e-9)
 
@@ -149,18 +111,18 @@ def test_couette_bumpy_walls_boundary_layers() -> None:
     assert abs(net + (prof.q[0] - prof.q[-1])) < 1e-6 * simpson(prof.production, x=prof.y)
 
 
-def test_couette_with_normal_gravity() -> None:
+def test_couette_with_normal_gravity(tail_integral) -> None:
     g = Grains(0.7, 0.5, 1e-3, 2500.0)
     H, U, pw = 0.02, 1.0, 500.0  # the weight of the layer (~270 Pa) is comparable with the wall pressure
     prof = couette(g, H, U, pw, JohnsonJackson(1.0, 0.7), g_normal=G)
-    p_ref = pw + g.rho_p * G * _tail_integral(prof.y, prof.nu)
+    p_ref = pw + g.rho_p * G * tail_integral(prof.y, prof.nu)
     assert np.max(np.abs(prof.p - p_ref)) < 1e-6 * prof.p.max()
     assert prof.p[0] > prof.p[-1]
     assert np.ptp(prof.s) < 1e-9 * prof.s.max()
 
 
-def test_continuation_reaches_a_slippery_base() -> None:
+def test_continuation_reaches_a_slippery_base(check_identities) -> None:
     g = Grains(0.7, 0.5, 1e-3, 2500.0)
     prof = incline_continued(g, 26.0, 0.05, JohnsonJackson(0.1, 0.7))
     assert prof.u[0] > 0.1 * prof.u_surface  # large slip on a slippery base
-    _check_identities(prof)
+    check_identities(prof)

@@ -18,8 +18,10 @@ cancellation at any I), and ``ln I(u)`` is monotone with slope 1/2 as I -> 0 and
 I -> infinity. Safeguarded Newton (bracket from a construction-time table, bisection fallback)
 converges in one or two steps from a cubic Hermite initial guess.
 """
+
 from __future__ import annotations
 
+import itertools
 import math
 from typing import Literal, NamedTuple
 
@@ -32,6 +34,9 @@ from .theory import NU_DENSE, NU_FREEZE, NU_RCP, FloatOrArray, _as_float_array, 
 __all__ = ["EKT", "EKTState"]
 
 Side = Literal["below", "above"]
+
+
+_F64 = npt.NDArray[np.float64]
 
 
 class EKTState(NamedTuple):
@@ -130,7 +135,7 @@ class EKT:
         self.e: float = e
         self.nu_s: float = float(theory.shear_rigidity(mp))
         self.J: float = float(theory.J(en))
-        c1, c2, c3, _ = (float(c) for c in theory.nuG_coefficients(en, mp))
+        c1, c2, _c3, _ = (float(c) for c in theory.nuG_coefficients(en, mp))
         self.R: float = float(theory.dissipation_ratio(en, mp))
         #: f2/f1 = 4 J/(5 sqrt(pi)(1 + e_n))
         self._K = c2 / c1
@@ -229,9 +234,9 @@ class EKT:
         u40 = math.log((self.nu_s - NU_DENSE) / NU_DENSE)
         pieces = []
         for a, b in ((self._U_LO, u49), (u49, u40), (u40, self._U_HI)):
-            n = max(2, int(math.ceil((b - a) * self._NODES_PER_UNIT)))
+            n = max(2, math.ceil((b - a) * self._NODES_PER_UNIT))
             pieces.append(np.linspace(a, b, n + 1)[:-1])
-        u = np.concatenate(pieces + [np.array([self._U_HI])])
+        u = np.concatenate([*pieces, np.array([self._U_HI])])
         x, nu, lnx, lnnu = self._from_u(u)
         s_node = self._core(x, nu, lnx, lnnu, nu > NU_FREEZE).lnI
         sl0, sl1 = self._interval_slopes(u)
@@ -248,11 +253,11 @@ class EKT:
         # stage 2
         cuts = [float(s_node[0]), self._s_freeze, math.log(self.I_dense), float(s_node[-1])]
         s_list, n_list = [], []
-        for a, b in zip(cuts[:-1], cuts[1:]):
-            n = max(2, int(math.ceil((b - a) * self._NODES_PER_UNIT)))
+        for a, b in itertools.pairwise(cuts):
+            n = max(2, math.ceil((b - a) * self._NODES_PER_UNIT))
             s_list.append(a + (b - a) * np.arange(n) / n)
             n_list.append(n)
-        s2 = np.concatenate(s_list + [np.array([cuts[-1]])])
+        s2 = np.concatenate([*s_list, np.array([cuts[-1]])])
         u2 = self._solve(s2)
         k49 = n_list[0]
         u2[k49] = u49  # the kink node exactly at nu = 0.49 (to rounding)
@@ -280,8 +285,10 @@ class EKT:
         h = s1 - s0
         t = (s - s0) / h
         t1 = 1.0 - t
-        ug = (1.0 + 2.0 * t) * t1 * t1 * u0 + t * t * (3.0 - 2.0 * t) * u1 + h * (
-            t * t1 * t1 * self._tab_m0[k] - t * t * t1 * self._tab_m1[k]
+        ug = (
+            (1.0 + 2.0 * t) * t1 * t1 * u0
+            + t * t * (3.0 - 2.0 * t) * u1
+            + h * (t * t1 * t1 * self._tab_m0[k] - t * t * t1 * self._tab_m1[k])
         )
         lo, hi = u0 - 1e-12, u1 + 1e-12
         below = s < ts[0]
@@ -326,7 +333,7 @@ class EKT:
             f"{self!r}: inverse mapping did not converge for I = {np.exp(sa[:3])} (internal error, please report)"
         )
 
-    def _inverse(self, I: npt.ArrayLike) -> tuple[npt.NDArray[np.float64], ...]:
+    def _inverse(self, I: npt.ArrayLike) -> tuple[tuple[int, ...], _F64, _F64, _F64, _F64, _F64]:
         """(shape, x, nu, lnx, lnnu, s) for validated I (flattened arrays)."""
         Ia = _as_float_array("I", I)
         bad = Ia < 0.0
@@ -427,7 +434,7 @@ class EKT:
         >>> float(m.mu(0.0)) == m.mu_s, float(m.mu(np.inf)) == m.mu_inf
         (True, True)
         """
-        shape, x, nu, lnx, lnnu, s = self._inverse(I)
+        shape, x, nu, _lnx, _lnnu, _s = self._inverse(I)
         rigid = nu > NU_FREEZE
         # B >= 1: a nu one rounding above 0.49 must not give mu > mu_inf (as in _core)
         B = np.where(rigid, np.maximum(1.0 + self._a * (self._freeze_gap - x) / (self._rcp_gap + x), 1.0), 1.0)
@@ -462,7 +469,7 @@ class EKT:
         >>> bool(abs(m.volume_fraction(m.I_freeze) - 0.49) < 1e-15)
         True
         """
-        shape, x, nu, *_ = self._inverse(I)
+        shape, _x, nu, *_ = self._inverse(I)
         return _scalar_out(nu.reshape(shape))
 
     def rigidity_gap(self, I: npt.ArrayLike) -> FloatOrArray:
@@ -567,7 +574,8 @@ class EKT:
         bad = (nua < 0.0) | (nua > self.nu_s)
         if bad.any():
             raise ValueError(
-                f"nu = {float(nua[bad].flat[0])!r} is outside the legal range [0, nu_s = {self.nu_s!r}] (volume fraction)"
+                f"nu = {float(nua[bad].flat[0])!r} is outside the legal range [0, nu_s = {self.nu_s!r}] "
+                "(volume fraction)"
             )
         return nua
 
@@ -637,7 +645,8 @@ class EKT:
         bad = (xa < 0.0) | (xa > self.nu_s)
         if bad.any():
             raise ValueError(
-                f"gap = {float(xa[bad].flat[0])!r} is outside the legal range [0, nu_s = {self.nu_s!r}] (gap = nu_s - nu)"
+                f"gap = {float(xa[bad].flat[0])!r} is outside the legal range [0, nu_s = {self.nu_s!r}] "
+                "(gap = nu_s - nu)"
             )
         return _scalar_out(np.exp(self._forward_lnI(xa, self.nu_s - xa)))
 

@@ -20,10 +20,10 @@ Domain of validity: the expressions are the *dense-limit* forms, meaningful for
 Carnahan-Starling ``g0``): finite and smooth, but the streaming (kinetic) stresses that
 dominate there are neglected. Inputs outside ``[0, nu_s]`` raise ``ValueError``.
 """
+
 from __future__ import annotations
 
 import numbers
-from typing import Union
 
 import numpy as np
 import numpy.typing as npt
@@ -74,7 +74,7 @@ NU_S_FRICTIONAL = 0.58
 #: Decay rate of the Fig. 2 fit nu_s(mu_p) [-].
 RIGIDITY_DECAY = 4.5
 
-FloatOrArray = Union[float, npt.NDArray[np.float64]]
+FloatOrArray = float | npt.NDArray[np.float64]
 
 _SQRT_PI = float(np.sqrt(np.pi))
 
@@ -369,7 +369,7 @@ def dissipation_ratio(e_n: npt.ArrayLike, mu_p: npt.ArrayLike) -> FloatOrArray:
     >>> float(dissipation_ratio(0.7, 0.0)) == 15 * (1 - 0.7**2) / (2 * float(J(0.7)))
     True
     """
-    en, mp, e = _material_arrays(e_n, mu_p)
+    en, _mp, e = _material_arrays(e_n, mu_p)
     return _scalar_out(15.0 * (1.0 - e * e) / (2.0 * np.asarray(J(en))))
 
 
@@ -433,8 +433,7 @@ def _nu_and_gap(nu: npt.ArrayLike, nu_s: npt.ArrayLike) -> tuple[npt.NDArray[np.
     bad = np.asarray((nua < 0.0) | (nua > nus))
     if bad.any():
         raise ValueError(
-            f"nu = {_first_bad(nua, bad)!r} is outside the legal range [0, nu_s] "
-            f"(nu_s = {_first_bad(nus, bad)!r})"
+            f"nu = {_first_bad(nua, bad)!r} is outside the legal range [0, nu_s] (nu_s = {_first_bad(nus, bad)!r})"
         )
     return nua, nus
 
@@ -624,7 +623,7 @@ def nuG_coefficients(
     >>> bool(abs(c3 / c2 - dissipation_ratio(0.7, 0.0)) < 1e-15)
     True
     """
-    en, mp, e = _material_arrays(e_n, mu_p)
+    en, _mp, e = _material_arrays(e_n, mu_p)
     c1 = 2.0 * (1.0 + en)
     c2 = 8.0 * np.asarray(J(en)) / (5.0 * _SQRT_PI)
     c3 = 12.0 / _SQRT_PI * (1.0 - e * e)
@@ -741,7 +740,7 @@ def f3_from_gap(gap: npt.ArrayLike, e_n: npt.ArrayLike, mu_p: npt.ArrayLike) -> 
     >>> float(f3_from_gap(0.636, 0.7, 0.0))
     0.0
     """
-    en, mp, e = _material_arrays(e_n, mu_p)
+    en, mp, _e = _material_arrays(e_n, mu_p)
     xa, nus = _gap_and_nus(gap, shear_rigidity(mp))
     return _scalar_out(nuG_coefficients(en, mp)[2] * _f_common(xa, nus))
 
@@ -912,7 +911,6 @@ def L_star(nu: npt.ArrayLike, e_n: npt.ArrayLike, mu_p: npt.ArrayLike) -> FloatO
         )
     ratio = 1.0 / np.asarray(dissipation_ratio(en, mp))  # f2/f3
     return _scalar_out(np.sqrt(ratio) * bracket**1.5)
-
 
 
 # --------------------------------------------------------------------------- non-local closures
@@ -1114,8 +1112,12 @@ def correlation_length(
 
 
 def _ln_f1_gap(
-    x: npt.NDArray[np.float64], nu: npt.NDArray[np.float64], lnx: npt.NDArray[np.float64],
-    lnnu: npt.NDArray[np.float64], ln2f: npt.NDArray[np.float64], nu_s: npt.NDArray[np.float64],
+    x: npt.NDArray[np.float64],
+    nu: npt.NDArray[np.float64],
+    lnx: npt.NDArray[np.float64],
+    lnnu: npt.NDArray[np.float64],
+    ln2f: npt.NDArray[np.float64],
+    nu_s: npt.NDArray[np.float64],
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     """ln f1 and d ln f1 / du at u = ln(x/nu) (monotone decreasing in u)."""
     N, xg = _xg0_and_slope(x, nu_s)
@@ -1133,8 +1135,12 @@ def _from_u(u: npt.NDArray[np.float64], nu_s: npt.NDArray[np.float64]) -> tuple[
     big = nu_s / (1.0 + q)
     small = big * q
     lnnus = np.log(nu_s)
-    return (np.where(neg, small, big), np.where(neg, big, small),
-            lnnus - l1 + np.minimum(u, 0.0), lnnus - l1 - np.maximum(u, 0.0))
+    return (
+        np.where(neg, small, big),
+        np.where(neg, big, small),
+        lnnus - l1 + np.minimum(u, 0.0),
+        lnnus - l1 - np.maximum(u, 0.0),
+    )
 
 
 def volume_fraction_from_f1(

@@ -7,6 +7,7 @@ between walls), the stopping height :func:`hstop` and the flow rule. It is the r
 OpenFOAM non-local model is validated against. (Named ``non_local`` because ``nonlocal`` is a
 Python keyword.) Equations, wall conditions and studies: ``docs/non-local.md``.
 """
+
 from __future__ import annotations
 
 from .grains import Grains

@@ -4,6 +4,7 @@ Both end a failure with one line and exit status 2 (a ValueError, which the entr
 and leave no partial output: ``nonlocal-incline`` writes into a temporary folder beside the
 output and renames it into place only when everything is written.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -27,10 +28,13 @@ def _material_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--mu-p", type=float, required=True, help="interparticle friction mu_p, >= 0")
     p.add_argument("--d", type=float, default=1e-3, help="grain diameter [m] (default 1e-3)")
     p.add_argument("--rho-p", type=float, default=2500.0, help="grain density [kg/m3] (default 2500)")
-    p.add_argument("--base", default=DEFAULT_BASE,
-                   help="base wall: 'noslip' (no slip, no energy flux) or "
-                        "'jj:specularity=S,restitution=E[,nu_max=N]' (Johnson-Jackson); "
-                        f"default {DEFAULT_BASE}")
+    p.add_argument(
+        "--base",
+        default=DEFAULT_BASE,
+        help="base wall: 'noslip' (no slip, no energy flux) or "
+        "'jj:specularity=S,restitution=E[,nu_max=N]' (Johnson-Jackson); "
+        f"default {DEFAULT_BASE}",
+    )
     p.add_argument("--g", type=float, default=9.81, help="gravity [m/s2]")
 
 
@@ -48,11 +52,19 @@ def add_incline_arguments(p: argparse.ArgumentParser) -> None:
     _material_arguments(p)
     p.add_argument("--theta", type=float, required=True, help="inclination [deg], in (0, 90)")
     p.add_argument("--h", type=float, required=True, help="layer depth [m], > 0")
-    p.add_argument("--density", choices=("variable", "constant"), default="variable",
-                   help="momentum balance with the local nu (variable, default) or with a constant bulk "
-                        "density rho as in an incompressible OpenFOAM solver (constant)")
-    p.add_argument("--rho", type=float, default=None,
-                   help="bulk density [kg/m3] for --density constant (default rho_p nu of the local state)")
+    p.add_argument(
+        "--density",
+        choices=("variable", "constant"),
+        default="variable",
+        help="momentum balance with the local nu (variable, default) or with a constant bulk "
+        "density rho as in an incompressible OpenFOAM solver (constant)",
+    )
+    p.add_argument(
+        "--rho",
+        type=float,
+        default=None,
+        help="bulk density [kg/m3] for --density constant (default rho_p nu of the local state)",
+    )
     p.add_argument("--tol", type=float, default=1e-7, help="solve_bvp relative tolerance (default 1e-7)")
     p.add_argument("--output", required=True, help="folder to write profile.json and profile.png into (created)")
 
@@ -98,8 +110,11 @@ def plot_profile(prof: Profile, grains: Grains, path: Path, g: float = 9.81) -> 
     ax[2].axvline(grains.nu_s, color="0.6", ls=":", label=f"nu_s = {grains.nu_s:.4f}")
     ax[2].set_xlabel("nu [-]")
     ax[2].legend(fontsize=8)
-    fig.suptitle(f"e_n={grains.e_n:g}, mu_p={grains.mu_p:g}, theta={theta:g} deg, h={h / grains.d:.4g} d, "
-                 f"base {prm['base']}, {prm['density']} density", fontsize=9)
+    fig.suptitle(
+        f"e_n={grains.e_n:g}, mu_p={grains.mu_p:g}, theta={theta:g} deg, h={h / grains.d:.4g} d, "
+        f"base {prm['base']}, {prm['density']} density",
+        fontsize=9,
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -111,8 +126,9 @@ def run_incline(args: argparse.Namespace) -> int:
     try:
         base = parse_wall(args.base)
         grains = _grains(args)
-        prof = incline_continued(grains, args.theta, args.h, base, g=args.g, density=args.density, rho=args.rho,
-                                 tol=args.tol)
+        prof = incline_continued(
+            grains, args.theta, args.h, base, g=args.g, density=args.density, rho=args.rho, tol=args.tol
+        )
     except ValueError as exc:
         raise _command_error(str(exc)) from None
     except NoSteadyFlow as exc:
@@ -128,14 +144,17 @@ def run_incline(args: argparse.Namespace) -> int:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     ub = bagnold_profile(grains, args.theta, args.h, prof.y, args.g)
-    print(f"non-local EKT incline: e_n={grains.e_n:g} mu_p={grains.mu_p:g} d={grains.d:g} m theta={args.theta:g} deg "
-          f"h={args.h:g} m ({args.h / grains.d:.4g} d), base {prof.params['base']}, {args.density} density")
+    nu_local = grains.local_volume_fraction(math.tan(math.radians(args.theta)))
+    print(
+        f"non-local EKT incline: e_n={grains.e_n:g} mu_p={grains.mu_p:g} d={grains.d:g} m theta={args.theta:g} deg "
+        f"h={args.h:g} m ({args.h / grains.d:.4g} d), base {prof.params['base']}, {args.density} density"
+    )
     print(f"{'quantity':<28}{'non-local':>14}{'local':>14}")
     print(f"{'surface velocity [m/s]':<28}{prof.u_surface:>14.6g}{ub[-1]:>14.6g}")
     print(f"{'mean velocity [m/s]':<28}{prof.u_mean:>14.6g}{float(np.trapezoid(ub, prof.y)) / args.h:>14.6g}")
     print(f"{'base slip [m/s]':<28}{prof.u[0]:>14.6g}{0.0:>14.6g}")
     print(f"{'base T [m2/s2]':<28}{prof.T[0]:>14.6g}")
-    print(f"{'max nu [-]':<28}{prof.nu.max():>14.6g}{grains.local_volume_fraction(math.tan(math.radians(args.theta))):>14.6g}")
+    print(f"{'max nu [-]':<28}{prof.nu.max():>14.6g}{nu_local:>14.6g}")
     print(f"wrote {out / 'profile.json'} and {out / 'profile.png'} ({prof.diagnostics['nodes']} nodes)")
     return 0
 
@@ -144,8 +163,9 @@ def run_incline(args: argparse.Namespace) -> int:
 def add_hstop_arguments(p: argparse.ArgumentParser) -> None:
     _material_arguments(p)
     p.add_argument("--theta", type=float, nargs="+", required=True, help="inclination(s) [deg], in (0, 90)")
-    p.add_argument("--no-check", action="store_true",
-                   help="skip the nonlinear-solver bracket (closed-form bifurcation value only)")
+    p.add_argument(
+        "--no-check", action="store_true", help="skip the nonlinear-solver bracket (closed-form bifurcation value only)"
+    )
 
 
 def run_hstop(args: argparse.Namespace) -> int:
@@ -160,8 +180,10 @@ def run_hstop(args: argparse.Namespace) -> int:
     lo, hi = theta_window(grains)
     print(f"# h_stop of non-local EKT: e_n={grains.e_n:g} mu_p={grains.mu_p:g} d={grains.d:g} m base {base.describe()}")
     print(f"# steady window: atan(mu_s) = {lo:.4f} deg < theta < atan(mu_inf) = {hi:.4f} deg")
-    print("# found from the static-limit bifurcation J1(z)/J0(z) = beta (docs/non-local.md); "
-          "bracket [no flow, flow] in d from the nonlinear solver")
+    print(
+        "# found from the static-limit bifurcation J1(z)/J0(z) = beta (docs/non-local.md); "
+        "bracket [no flow, flow] in d from the nonlinear solver"
+    )
     print(f"# {'theta[deg]':>10} {'h_stop/d':>12} {'h_stop[m]':>12}  status / bracket")
     for th in args.theta:
         try:
@@ -172,7 +194,10 @@ def run_hstop(args: argparse.Namespace) -> int:
             br = f"  bracket [{r.bracket[0]:.5g}, {r.bracket[1]:.5g}] d" if r.bracket else ""
             print(f"{th:12.4f} {r.h_stop_d:12.6g} {r.h_stop:12.6g}  finite{br}")
         elif r.status == "none":
-            print(f"{th:12.4f} {0.0:12.6g} {0.0:12.6g}  none: the base does not drain fluctuation energy, flows at any depth")
+            print(
+                f"{th:12.4f} {0.0:12.6g} {0.0:12.6g}  none: the base does not drain fluctuation energy, "
+                "flows at any depth"
+            )
         elif r.status == "stops":
             print(f"{th:12.4f} {'inf':>12} {'inf':>12}  stops: theta <= atan(mu_s), no flow at any depth")
         else:

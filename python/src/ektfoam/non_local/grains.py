@@ -1,4 +1,5 @@
 """A granular material for the non-local solver: the seed's constants plus grain size and density."""
+
 from __future__ import annotations
 
 import math

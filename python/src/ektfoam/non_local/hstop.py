@@ -25,6 +25,7 @@ nonlinear solver in the tests:
 The bracket reported by :func:`hstop` comes from the nonlinear solver: it finds a flowing
 solution at ``(1 + eps) h_stop`` and its amplitude, extrapolated, vanishes at h_stop.
 """
+
 from __future__ import annotations
 
 import math
@@ -71,7 +72,7 @@ def theta_2(grains: Grains, base: Wall) -> float | None:
 def hstop_linear(grains: Grains, theta_deg: float, base: Wall) -> HStop:
     """h_stop from the static-limit bifurcation (closed form with Bessel functions; see the module)."""
     mu = math.tan(math.radians(theta_deg))
-    lo, hi = theta_window(grains)
+    _lo, _hi = theta_window(grains)
     if mu <= grains.mu_s:
         return HStop(theta_deg, math.inf, math.inf, "stops")
     if mu >= grains.mu_inf:
@@ -102,23 +103,31 @@ def hstop(grains: Grains, theta_deg: float, base: Wall, *, check: bool = True, e
     h_yes = (1.0 + eps) * out.h_stop
     prof = _flowing(grains, theta_deg, h_yes, base)
     if prof is None:
-        raise NoSteadyFlow(f"theta = {theta_deg:g} deg: no flowing solution at (1 + {eps:g}) h_stop = {h_yes / grains.d:.4g} d")
-    return HStop(out.theta_deg, out.h_stop, out.h_stop_d, out.status, (out.h_stop_d, h_yes / grains.d), out.kappa, out.beta)
+        raise NoSteadyFlow(
+            f"theta = {theta_deg:g} deg: no flowing solution at (1 + {eps:g}) h_stop = {h_yes / grains.d:.4g} d"
+        )
+    return HStop(
+        out.theta_deg, out.h_stop, out.h_stop_d, out.status, (out.h_stop_d, h_yes / grains.d), out.kappa, out.beta
+    )
 
 
 def _flowing(grains: Grains, theta_deg: float, h: float, base: Wall, **kw: object) -> Profile | None:
     """A flowing solution at depth h (continuation if needed), or None."""
     try:
-        return incline_continued(grains, theta_deg, h, base, **kw)  # type: ignore[arg-type]
+        return incline_continued(grains, theta_deg, h, base, **kw)
     except NoSteadyFlow:
         return None
 
 
-def flow_rule_point(grains: Grains, theta_deg: float, h: float, base: Wall, g: float = 9.81,
-                    guess: Profile | None = None) -> tuple[float, Profile]:
+def flow_rule_point(
+    grains: Grains, theta_deg: float, h: float, base: Wall, g: float = 9.81, guess: Profile | None = None
+) -> tuple[float, Profile]:
     """Froude number ``u_mean / sqrt(g h cos theta)`` of the steady layer (and the profile)."""
-    prof = incline(grains, theta_deg, h, base, g=g, guess=guess) if guess is not None else _flowing(grains, theta_deg, h, base, g=g)
+    prof = (
+        incline(grains, theta_deg, h, base, g=g, guess=guess)
+        if guess is not None
+        else _flowing(grains, theta_deg, h, base, g=g)
+    )
     if prof is None:
         raise NoSteadyFlow(f"theta = {theta_deg:g} deg, h = {h / grains.d:.4g} d: no flowing solution")
     return prof.u_mean / math.sqrt(g * h * math.cos(math.radians(theta_deg))), prof
-

@@ -29,13 +29,15 @@ Geometries:
 Units inside the solver: lengths in d, velocities in ``sqrt(g d)`` (incline) or
 ``sqrt(p_wall/rho_p)`` (Couette), ``P`` in the square of that velocity.
 """
+
 from __future__ import annotations
 
 import json
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Literal
+from typing import Any, Literal
 
 import numpy as np
 import numpy.typing as npt
@@ -101,12 +103,23 @@ class Profile:
         data: dict[str, Any] = {k: getattr(self, k).tolist() for k in self._ARRAYS}
         data["params"] = self.params
         data["diagnostics"] = self.diagnostics
-        data["units"] = {"y": "m", "u": "m/s", "T": "m2/s2", "nu": "-", "p": "Pa", "s": "Pa", "gamma_dot": "1/s",
-                         "L": "m", "q": "W/m2", "production": "W/m3", "dissipation": "W/m3"}
+        data["units"] = {
+            "y": "m",
+            "u": "m/s",
+            "T": "m2/s2",
+            "nu": "-",
+            "p": "Pa",
+            "s": "Pa",
+            "gamma_dot": "1/s",
+            "L": "m",
+            "q": "W/m2",
+            "production": "W/m3",
+            "dissipation": "W/m3",
+        }
         Path(path).write_text(json.dumps(data, indent=1) + "\n")
 
     @classmethod
-    def from_json(cls, path: str | Path) -> "Profile":
+    def from_json(cls, path: str | Path) -> Profile:
         data = json.loads(Path(path).read_text())
         arrays = {k: np.asarray(data[k], dtype=float) for k in cls._ARRAYS}
         return cls(**arrays, params=data["params"], diagnostics=data.get("diagnostics", {}))
@@ -289,22 +302,26 @@ def incline(
 
     fun, bc, S = _incline_system(grains, theta, base, density, phi_b)
     if guess is not None:
-        eta_g, idx = np.unique((guess.y[-1] - guess.y[::-1]) / guess.y[-1] * hd, return_index=True)
+        _eta_g, idx = np.unique((guess.y[-1] - guess.y[::-1]) / guess.y[-1] * hd, return_index=True)
         keep = idx[np.unique(np.linspace(0, idx.size - 1, min(idx.size, 300)).astype(int))]
         eta0 = (guess.y[-1] - guess.y[::-1])[keep] / guess.y[-1] * hd
         Vg = np.sqrt(guess.T[::-1][keep]) / vel
-        Y0 = np.vstack([
-            guess.p[::-1][keep] / (grains.rho_p * g * grains.d) * (hd / (guess.y[-1] / grains.d)),
-            Vg,
-            np.gradient(Vg, eta0),
-            guess.u[::-1][keep] / vel,
-        ])
+        Y0 = np.vstack(
+            [
+                guess.p[::-1][keep] / (grains.rho_p * g * grains.d) * (hd / (guess.y[-1] / grains.d)),
+                Vg,
+                np.gradient(Vg, eta0),
+                guess.u[::-1][keep] / vel,
+            ]
+        )
     else:
         eta0, Y0 = _incline_guess(grains, theta, hd, density, phi_b)
     with np.errstate(all="ignore"):
         sol = solve_bvp(fun, bc, eta0, Y0, S=S, tol=tol, bc_tol=tol, max_nodes=max_nodes)
     if not sol.success:
-        raise NoSteadyFlow(f"theta = {theta_deg:g} deg, h = {h:g} m ({hd:.4g} d): solve_bvp did not converge ({sol.message})")
+        raise NoSteadyFlow(
+            f"theta = {theta_deg:g} deg, h = {h:g} m ({hd:.4g} d): solve_bvp did not converge ({sol.message})"
+        )
     V = sol.y[1]
     if not (np.all(np.isfinite(sol.y)) and np.all(V > 0.0) and np.all(sol.y[0] >= -1e-12 * np.max(sol.y[0]))):
         raise NoSteadyFlow(f"theta = {theta_deg:g} deg, h = {h:g} m: the solver converged to an unphysical state")
@@ -313,9 +330,9 @@ def incline(
 
     eta = _output_grid(sol.x, hd)
     P, V, w, u = sol.sol(eta)
-    nu, gap, g0 = _state(grains, P, V)
+    nu, _gap, _g0 = _state(grains, P, V)
     nu = np.clip(nu, 0.0, grains.nu_s)
-    ell, Ssrc = _ell_source(grains, nu, np.full_like(P, mu))
+    ell, _Ssrc = _ell_source(grains, nu, np.full_like(P, mu))
     # back to SI, y from the base
     y = (hd - eta)[::-1] * grains.d
     rev = slice(None, None, -1)
@@ -337,16 +354,28 @@ def incline(
         dissipation=(grains.K * grains.R / ell * P * V)[rev] * grains.rho_p * vel**3 / grains.d,
         params={
             "geometry": "incline",
-            "e_n": grains.e_n, "mu_p": grains.mu_p, "d": grains.d, "rho_p": grains.rho_p,
-            "theta_deg": theta_deg, "h": h, "g": g, "base": base.describe(), "base_model": base.as_dict(),
-            "density": density, "rho": rho if density == "constant" else None,
+            "e_n": grains.e_n,
+            "mu_p": grains.mu_p,
+            "d": grains.d,
+            "rho_p": grains.rho_p,
+            "theta_deg": theta_deg,
+            "h": h,
+            "g": g,
+            "base": base.describe(),
+            "base_model": base.as_dict(),
+            "density": density,
+            "rho": rho if density == "constant" else None,
             "free_surface": "regular solution at p = 0 (zero energy flux)",
             "conductivity": "Garzo-Dufty dense limit, normal restitution e_n",
             "tol": tol,
         },
-        diagnostics={"nodes": int(sol.x.size), "max_rms_residual": float(np.max(sol.rms_residuals)),
-                     "niter": int(sol.niter), "nu_local": nu_t,
-                     "u_mean_over_sqrt_ghcos": None},
+        diagnostics={
+            "nodes": int(sol.x.size),
+            "max_rms_residual": float(np.max(sol.rms_residuals)),
+            "niter": int(sol.niter),
+            "nu_local": nu_t,
+            "u_mean_over_sqrt_ghcos": None,
+        },
     )
     prof.diagnostics["u_mean_over_sqrt_ghcos"] = prof.u_mean / math.sqrt(g * h * math.cos(theta))
     return prof
@@ -368,7 +397,7 @@ def incline_continued(grains: Grains, theta_deg: float, h: float, base: Wall | N
     walls: list[Wall | None] = [base]
     if isinstance(base, JohnsonJackson) and base.specularity < 0.5:
         phis = np.geomspace(0.5, base.specularity, 6)
-        walls = [JohnsonJackson(float(f), base.restitution, base.nu_max) for f in phis[:-1]] + [base]
+        walls = [*(JohnsonJackson(float(f), base.restitution, base.nu_max) for f in phis[:-1]), base]
     depths = [h * f for f in (4.0, 2.5, 1.8, 1.4, 1.2, 1.1, 1.05)] + [h]
     prof: Profile | None = None
     try:
@@ -393,7 +422,13 @@ def bagnold_profile(grains: Grains, theta_deg: float, h: float, y: npt.ArrayLike
     nu_t = grains.local_volume_fraction(math.tan(theta))
     I_t = float(grains.local.inertial_number(nu_t))
     ya = np.asarray(y, dtype=float)
-    return (2.0 / 3.0) * I_t * math.sqrt(nu_t * g * math.cos(theta)) / grains.d * (h**1.5 - np.clip(h - ya, 0.0, None) ** 1.5)
+    return (
+        (2.0 / 3.0)
+        * I_t
+        * math.sqrt(nu_t * g * math.cos(theta))
+        / grains.d
+        * (h**1.5 - np.clip(h - ya, 0.0, None) ** 1.5)
+    )
 
 
 # --------------------------------------------------------------------------- plane Couette
@@ -447,7 +482,7 @@ def couette(
     def fun(y: Array, Y: Array, par: Array) -> Array:
         P, V, w, _ = Y
         Sig = par[0]
-        nu, _, g0 = _state(grains, P, V)
+        nu, _, _g0 = _state(grains, P, V)
         mu = Sig / np.maximum(P, 1e-300)
         dP = -Gn * nu
         _, S = _ell_source(grains, nu, mu)
@@ -506,10 +541,23 @@ def couette(
         q=-a * P * w * grains.rho_p * vel**3,
         production=(mu * mu / K * P * V) * grains.rho_p * vel**3 / grains.d,
         dissipation=(K * grains.R / ell * P * V) * grains.rho_p * vel**3 / grains.d,
-        params={"geometry": "couette", "e_n": grains.e_n, "mu_p": grains.mu_p, "d": grains.d, "rho_p": grains.rho_p,
-                "H": H, "U_wall": U_wall, "p_wall": p_wall, "g_normal": g_normal,
-                "walls": [lower.describe(), upper.describe()], "tol": tol},
-        diagnostics={"nodes": int(sol.x.size), "max_rms_residual": float(np.max(sol.rms_residuals)),
-                     "niter": int(sol.niter), "stress_ratio_wall": float(Sig)},
+        params={
+            "geometry": "couette",
+            "e_n": grains.e_n,
+            "mu_p": grains.mu_p,
+            "d": grains.d,
+            "rho_p": grains.rho_p,
+            "H": H,
+            "U_wall": U_wall,
+            "p_wall": p_wall,
+            "g_normal": g_normal,
+            "walls": [lower.describe(), upper.describe()],
+            "tol": tol,
+        },
+        diagnostics={
+            "nodes": int(sol.x.size),
+            "max_rms_residual": float(np.max(sol.rms_residuals)),
+            "niter": int(sol.niter),
+            "stress_ratio_wall": float(Sig),
+        },
     )
-

@@ -24,6 +24,7 @@ Note on OpenFOAM's slip condition: v1912's ``JohnsonJacksonParticleSlip`` sets t
 stress factor ``alpha rho`` this carries ``alpha^2`` where Johnson & Jackson have ``nu`` once.
 ektFoam follows Johnson & Jackson (its s is the mixture stress).
 """
+
 from __future__ import annotations
 
 import math
@@ -125,7 +126,7 @@ class JohnsonJackson(Wall):
     def _nm(self, nu_s: float) -> float:
         return nu_s if self.nu_max is None else float(self.nu_max)
 
-    def with_nu_max(self, nu_s: float) -> "JohnsonJackson":
+    def with_nu_max(self, nu_s: float) -> JohnsonJackson:
         """This wall with ``nu_max`` resolved (the material's nu_s when not given)."""
         return JohnsonJackson(self.specularity, self.restitution, self._nm(nu_s))
 
@@ -153,8 +154,13 @@ class JohnsonJackson(Wall):
         return {"model": "jj", "specularity": self.specularity, "restitution": self.restitution, "nu_max": self.nu_max}
 
 
-_KEYS = {"specularity": "specularity", "phi": "specularity", "restitution": "restitution", "e_w": "restitution",
-         "nu_max": "nu_max"}
+_KEYS = {
+    "specularity": "specularity",
+    "phi": "specularity",
+    "restitution": "restitution",
+    "e_w": "restitution",
+    "nu_max": "nu_max",
+}
 
 
 def parse_wall(text: str) -> Wall:

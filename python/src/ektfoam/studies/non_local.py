@@ -3,17 +3,20 @@
 Run ``ektfoam nonlocal-study --output docs`` (writes docs/figures/nonlocal_*.png and
 docs/nonlocal_study.json; prints the tables). ``--quick`` uses fewer angles and depths (CI).
 """
+
 from __future__ import annotations
 
 import argparse
 import json
 import math
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from scipy.optimize import least_squares
 
+from .. import theory
 from ..non_local import Grains, JohnsonJackson, NoSlipAdiabatic, NoSteadyFlow, couette, hstop, hstop_linear, theta_2
 from ..non_local.hstop import theta_window
 from ..non_local.layers import bagnold_profile, incline, incline_continued
@@ -21,11 +24,21 @@ from ..non_local.layers import bagnold_profile, incline, incline_continued
 #: Pouliquen (1999), Phys. Fluids 11, 542: glass beads, Fr = beta h/h_stop
 POULIQUEN_BETA = 0.136
 
+
+@dataclass(frozen=True)
+class Material:
+    """A material of the study and the base it flows on."""
+
+    label: str
+    e_n: float
+    mu_p: float
+    d: float
+    base: JohnsonJackson
+
+
 MATERIALS = {
-    "ekt07": {"label": "e_n 0.7, mu_p 0.5, d 1 mm", "e_n": 0.7, "mu_p": 0.5, "d": 1e-3,
-              "base": JohnsonJackson(1.0, 0.7)},
-    "glass": {"label": "glass-like: e_n 0.9, mu_p 0.5, d 0.5 mm", "e_n": 0.9, "mu_p": 0.5, "d": 5e-4,
-              "base": JohnsonJackson(1.0, 0.7)},
+    "ekt07": Material("e_n 0.7, mu_p 0.5, d 1 mm", 0.7, 0.5, 1e-3, JohnsonJackson(1.0, 0.7)),
+    "glass": Material("glass-like: e_n 0.9, mu_p 0.5, d 0.5 mm", 0.9, 0.5, 5e-4, JohnsonJackson(1.0, 0.7)),
 }
 
 
@@ -47,8 +60,12 @@ def pouliquen_fit(theta: np.ndarray, hd: np.ndarray) -> dict[str, float]:
     sol = least_squares(res, p0, bounds=(lb, ub))
     A, t1, t2 = sol.x
     rms = float(np.sqrt(np.mean(sol.fun**2)))
-    return {"A": float(A), "theta_1": math.degrees(math.atan(t1)), "theta_2": math.degrees(math.atan(t2)),
-            "rms_log_error": rms}
+    return {
+        "A": float(A),
+        "theta_1": math.degrees(math.atan(t1)),
+        "theta_2": math.degrees(math.atan(t2)),
+        "rms_log_error": rms,
+    }
 
 
 def _finite_range(g: Grains, base: JohnsonJackson) -> tuple[float, float]:
@@ -62,8 +79,14 @@ def _hstop_curve(g: Grains, base: JohnsonJackson, n: int) -> dict[str, Any]:
     lo, hi = _finite_range(g, base)
     th = np.linspace(lo + 0.015 * (hi - lo), hi - 0.01 * (hi - lo), n)
     hd = np.array([hstop_linear(g, float(t), base).h_stop_d for t in th])
-    return {"theta": th.tolist(), "h_stop_d": hd.tolist(), "window": list(theta_window(g)), "finite_range": [lo, hi],
-            "theta_2": theta_2(g, base), "fit": pouliquen_fit(th, hd)}
+    return {
+        "theta": th.tolist(),
+        "h_stop_d": hd.tolist(),
+        "window": list(theta_window(g)),
+        "finite_range": [lo, hi],
+        "theta_2": theta_2(g, base),
+        "fit": pouliquen_fit(th, hd),
+    }
 
 
 def _flow_rule(g: Grains, base: JohnsonJackson, angles: list[float], ratios: list[float]) -> dict[str, Any]:
@@ -89,16 +112,30 @@ def _flow_rule(g: Grains, base: JohnsonJackson, angles: list[float], ratios: lis
             nu_t = g.local_volume_fraction(math.tan(math.radians(th)))
             I_t = float(g.local.inertial_number(nu_t))
             Fr_loc = 0.4 * I_t * math.sqrt(nu_t) * h / g.d  # Bagnold: u_mean = 0.6 u_s
-            pts.append({"theta": th, "h_d": h / g.d, "h_over_hstop": r, "Fr": Fr, "Fr_local": Fr_loc,
-                        "slip_fraction": prof.u[0] / prof.u_surface})
+            pts.append(
+                {
+                    "theta": th,
+                    "h_d": h / g.d,
+                    "h_over_hstop": r,
+                    "Fr": Fr,
+                    "Fr_local": Fr_loc,
+                    "slip_fraction": prof.u[0] / prof.u_surface,
+                }
+            )
     x = np.array([p["h_over_hstop"] for p in pts])
     y = np.array([p["Fr"] for p in pts])
     beta = float(np.sum(x * y) / np.sum(x * x))  # Fr = beta h/h_stop through the origin
     A = np.vstack([x, np.ones_like(x)]).T
     slope, icpt = np.linalg.lstsq(A, y, rcond=None)[0]
     scatter = float(np.sqrt(np.mean((y - (slope * x + icpt)) ** 2)) / np.mean(y))
-    return {"points": pts, "failed": failed, "beta_origin": beta, "slope": float(slope), "intercept": float(icpt),
-            "scatter_rel": scatter}
+    return {
+        "points": pts,
+        "failed": failed,
+        "beta_origin": beta,
+        "slope": float(slope),
+        "intercept": float(icpt),
+        "scatter_rel": scatter,
+    }
 
 
 def _figures(out: Path, data: dict[str, Any], grains: dict[str, Grains]) -> None:
@@ -114,11 +151,16 @@ def _figures(out: Path, data: dict[str, Any], grains: dict[str, Grains]) -> None
     for k, m in data["materials"].items():
         c = m["hstop"]
         th = np.array(c["theta"])
-        ax.semilogy(th, c["h_stop_d"], "o", ms=3, label=f"{MATERIALS[k]['label']} (EKT)")
+        ax.semilogy(th, c["h_stop_d"], "o", ms=3, label=f"{MATERIALS[k].label} (EKT)")
         f = c["fit"]
         t = np.tan(np.radians(th))
-        ax.semilogy(th, f["A"] * (math.tan(math.radians(f["theta_2"])) - t) / (t - math.tan(math.radians(f["theta_1"]))),
-                    "-", lw=1, label=f"Pouliquen fit A={f['A']:.3g}, th1={f['theta_1']:.2f}, th2={f['theta_2']:.2f}")
+        ax.semilogy(
+            th,
+            f["A"] * (math.tan(math.radians(f["theta_2"])) - t) / (t - math.tan(math.radians(f["theta_1"]))),
+            "-",
+            lw=1,
+            label=f"Pouliquen fit A={f['A']:.3g}, th1={f['theta_1']:.2f}, th2={f['theta_2']:.2f}",
+        )
     ax.set_xlabel("theta [deg]")
     ax.set_ylabel("h_stop / d")
     ax.legend(fontsize=7)
@@ -138,29 +180,31 @@ def _figures(out: Path, data: dict[str, Any], grains: dict[str, Grains]) -> None
         ax.plot(xs, fr["beta_origin"] * xs, "k:", label=f"EKT fit through 0, beta = {fr['beta_origin']:.3f}")
         ax.set_xlabel("h / h_stop(theta)")
         ax.set_ylabel("Fr = u_mean / sqrt(g h cos theta)")
-        ax.set_title(MATERIALS[k]["label"], fontsize=9)
+        ax.set_title(MATERIALS[k].label, fontsize=9)
         ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(fig_dir / "nonlocal_flowrule.png", dpi=110)
     plt.close(fig)
     # profiles across depths
     g = grains["ekt07"]
-    base = MATERIALS["ekt07"]["base"]
-    th = 25.0
-    hs = hstop_linear(g, th, base).h_stop
+    base = MATERIALS["ekt07"].base
+    th_p = 25.0
+    hs = hstop_linear(g, th_p, base).h_stop
     fig, ax = plt.subplots(1, 3, figsize=(12, 4.2))
     prof = None
     for r in (40, 10, 4, 2, 1.2):
         h = r * hs
-        prof = incline_continued(g, th, h, base) if prof is None else incline(g, th, h, base, guess=prof)
-        ub = bagnold_profile(g, th, h, prof.y)
+        prof = incline_continued(g, th_p, h, base) if prof is None else incline(g, th_p, h, base, guess=prof)
+        ub = bagnold_profile(g, th_p, h, prof.y)
         (line,) = ax[0].plot(prof.u / ub[-1], prof.y / h, label=f"h = {r:g} h_stop ({h / g.d:.3g} d)")
         ax[0].plot(ub / ub[-1], prof.y / h, "--", color=line.get_color(), lw=0.8)
-        Tloc = g.rho_p * 0 + prof.p / (g.rho_p * float(__import__("ektfoam").theory.f1(g.local_volume_fraction(math.tan(math.radians(th))), g.e_n, g.mu_p)))
+        Tloc = g.rho_p * 0 + prof.p / (
+            g.rho_p * float(theory.f1(g.local_volume_fraction(math.tan(math.radians(th_p))), g.e_n, g.mu_p))
+        )
         ax[1].plot(prof.T / Tloc.max(), prof.y / h, color=line.get_color())
         ax[1].plot(Tloc / Tloc.max(), prof.y / h, "--", color=line.get_color(), lw=0.8)
         ax[2].plot(prof.nu, prof.y / h, color=line.get_color())
-    ax[2].axvline(g.local_volume_fraction(math.tan(math.radians(th))), color="k", ls="--", lw=0.8, label="local nu")
+    ax[2].axvline(g.local_volume_fraction(math.tan(math.radians(th_p))), color="k", ls="--", lw=0.8, label="local nu")
     ax[2].axvline(g.nu_s, color="0.6", ls=":", label="nu_s")
     ax[0].set_xlabel("u / u_surface(local)")
     ax[1].set_xlabel("T / T_base(local)")
@@ -169,7 +213,9 @@ def _figures(out: Path, data: dict[str, Any], grains: dict[str, Grains]) -> None
         a.set_ylabel("y / h")
     ax[0].legend(fontsize=7)
     ax[2].legend(fontsize=7)
-    fig.suptitle(f"{MATERIALS['ekt07']['label']}, theta = {th} deg, h_stop = {hs / g.d:.3g} d; dashed: local mu(I)", fontsize=9)
+    fig.suptitle(
+        f"{MATERIALS['ekt07'].label}, theta = {th_p} deg, h_stop = {hs / g.d:.3g} d; dashed: local mu(I)", fontsize=9
+    )
     fig.tight_layout()
     fig.savefig(fig_dir / "nonlocal_profiles.png", dpi=110)
     plt.close(fig)
@@ -198,7 +244,13 @@ def _figures(out: Path, data: dict[str, Any], grains: dict[str, Grains]) -> None
     Z = np.array(bm["h_stop_d"])
     cs = ax.contourf(ew, phi, np.where(Z > 0, np.log10(np.where(Z > 0, Z, 1)), np.nan), levels=20, cmap="viridis")
     fig.colorbar(cs, label="log10 h_stop/d")
-    ax.plot(ew, np.minimum(bm["threshold_specularity"], 1.0), "r-", lw=2, label="threshold phi'(1 - e_w^2) = 8 mu^2 c1^2 nu_s^4 / pi^2")
+    ax.plot(
+        ew,
+        np.minimum(bm["threshold_specularity"], 1.0),
+        "r-",
+        lw=2,
+        label="threshold phi'(1 - e_w^2) = 8 mu^2 c1^2 nu_s^4 / pi^2",
+    )
     ax.plot([p["e_w"] for p in bm["checks"]], [p["phi"] for p in bm["checks"]], "wx", label="solver checks")
     ax.set_xlabel("wall restitution e_w")
     ax.set_ylabel("specularity phi'")
@@ -232,26 +284,45 @@ def _base_map(g: Grains, theta: float, n: int) -> dict[str, Any]:
             flows = True
         except NoSteadyFlow:
             flows = False
-        checks.append({"phi": float(f), "e_w": e_w, "status": hl.status, "h_stop_d": hl.h_stop_d,
-                       "h_tried_d": h_try / g.d, "solver_flows": flows})
-    return {"theta": theta, "specularity": phi.tolist(), "restitution": ew.tolist(), "h_stop_d": Z.tolist(),
-            "threshold_specularity": thr.tolist(), "checks": checks}
+        checks.append(
+            {
+                "phi": float(f),
+                "e_w": e_w,
+                "status": hl.status,
+                "h_stop_d": hl.h_stop_d,
+                "h_tried_d": h_try / g.d,
+                "solver_flows": flows,
+            }
+        )
+    return {
+        "theta": theta,
+        "specularity": phi.tolist(),
+        "restitution": ew.tolist(),
+        "h_stop_d": Z.tolist(),
+        "threshold_specularity": thr.tolist(),
+        "checks": checks,
+    }
 
 
 def run_study(output: Path, quick: bool = False) -> dict[str, Any]:
-    grains = {k: Grains(m["e_n"], m["mu_p"], m["d"], 2500.0) for k, m in MATERIALS.items()}
+    grains = {k: Grains(m.e_n, m.mu_p, m.d, 2500.0) for k, m in MATERIALS.items()}
     data: dict[str, Any] = {"materials": {}}
     for k, m in MATERIALS.items():
         g = grains[k]
-        lo, hi = _finite_range(g, m["base"])
+        lo, hi = _finite_range(g, m.base)
         n_ang = 3 if quick else 6
         angles = [float(a) for a in np.round(np.linspace(lo + 0.12 * (hi - lo), hi - 0.1 * (hi - lo), n_ang), 2)]
         ratios = [1.5, 3.0, 6.0] if quick else [1.3, 2.0, 3.0, 5.0, 8.0, 12.0]
         data["materials"][k] = {
-            "label": m["label"], "e_n": g.e_n, "mu_p": g.mu_p, "d": g.d, "base": m["base"].describe(),
-            "mu_s": g.mu_s, "mu_inf": g.mu_inf,
-            "hstop": _hstop_curve(g, m["base"], 12 if quick else 40),
-            "flow_rule": _flow_rule(g, m["base"], angles, ratios),
+            "label": m.label,
+            "e_n": g.e_n,
+            "mu_p": g.mu_p,
+            "d": g.d,
+            "base": m.base.describe(),
+            "mu_s": g.mu_s,
+            "mu_inf": g.mu_inf,
+            "hstop": _hstop_curve(g, m.base, 12 if quick else 40),
+            "flow_rule": _flow_rule(g, m.base, angles, ratios),
         }
     data["base_map"] = _base_map(grains["ekt07"], 25.0, 12 if quick else 60)
     output.mkdir(parents=True, exist_ok=True)
@@ -261,20 +332,29 @@ def run_study(output: Path, quick: bool = False) -> dict[str, Any]:
 
 
 def print_tables(data: dict[str, Any]) -> None:
-    for k, m in data["materials"].items():
+    for _k, m in data["materials"].items():
         f = m["hstop"]["fit"]
         fr = m["flow_rule"]
-        print(f"{m['label']}: window {m['hstop']['window'][0]:.2f}-{m['hstop']['window'][1]:.2f} deg, "
-              f"theta_2(base) = {m['hstop']['theta_2']:.2f} deg")
-        print(f"  Pouliquen fit: A = {f['A']:.4g}, theta_1 = {f['theta_1']:.3f}, theta_2 = {f['theta_2']:.3f}, "
-              f"rms log error {f['rms_log_error']:.3g}")
-        print(f"  flow rule: beta (through 0) = {fr['beta_origin']:.4f} vs Pouliquen {POULIQUEN_BETA}; "
-              f"linear fit Fr = {fr['slope']:.4f} h/h_stop + {fr['intercept']:.4f}; scatter {100 * fr['scatter_rel']:.1f} %; "
-              f"{len(fr['points'])} points, {len(fr['failed'])} not converged")
+        print(
+            f"{m['label']}: window {m['hstop']['window'][0]:.2f}-{m['hstop']['window'][1]:.2f} deg, "
+            f"theta_2(base) = {m['hstop']['theta_2']:.2f} deg"
+        )
+        print(
+            f"  Pouliquen fit: A = {f['A']:.4g}, theta_1 = {f['theta_1']:.3f}, theta_2 = {f['theta_2']:.3f}, "
+            f"rms log error {f['rms_log_error']:.3g}"
+        )
+        print(
+            f"  flow rule: beta (through 0) = {fr['beta_origin']:.4f} vs Pouliquen {POULIQUEN_BETA}; "
+            f"linear fit Fr = {fr['slope']:.4f} h/h_stop + {fr['intercept']:.4f}; "
+            f"scatter {100 * fr['scatter_rel']:.1f} %; "
+            f"{len(fr['points'])} points, {len(fr['failed'])} not converged"
+        )
     print("base map checks (theta = 25 deg):")
     for c in data["base_map"]["checks"]:
-        print(f"  phi' = {c['phi']:.4f}, e_w = {c['e_w']}: {c['status']}, h_stop = {c['h_stop_d']:.4g} d; "
-              f"solver at {c['h_tried_d']:.3g} d: {'flows' if c['solver_flows'] else 'no flow'}")
+        print(
+            f"  phi' = {c['phi']:.4f}, e_w = {c['e_w']}: {c['status']}, h_stop = {c['h_stop_d']:.4g} d; "
+            f"solver at {c['h_tried_d']:.3g} d: {'flows' if c['solver_flows'] else 'no flow'}"
+        )
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:

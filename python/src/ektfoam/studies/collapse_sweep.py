@@ -72,9 +72,9 @@ def run_one(src: Path, dst: Path, a: float, cells: int | None, parallel: bool = 
         out.cells = _ncells(dst)
         f = np.asarray(dep.front)
         out.back_cells = float(np.max(np.maximum.accumulate(f) - f) / dep.column.dx)
-        log = dst / "log.interFoam"
-        if log.is_file():
-            out.steps = log.read_text(errors="replace").count("\nTime = ")
+        solver_log = dst / "log.interFoam"
+        if solver_log.is_file():
+            out.steps = solver_log.read_text(errors="replace").count("\nTime = ")
     except (FileNotFoundError, ValueError) as exc:
         out.message = str(exc)
     if proc.returncode != 0 and not out.message:

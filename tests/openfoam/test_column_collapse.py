@@ -85,12 +85,17 @@ def test_experimental_fits_by_hand():
 
 
 def test_runout_check_band():
+    # accepted 0.75 x 1.2 = 0.9 .. 1.25 x 1.8 = 2.25: centre 1.575, half-width 0.675
     inside = cc.runout_check(1.0, 1.5, 0.25)
-    assert inside.passed and inside.error == 0.0
-    low = cc.runout_check(1.0, 0.8, 0.25)              # accepted from 0.75 x 1.2 = 0.9
-    assert not low.passed and low.error == pytest.approx((0.9 - 0.8) / 0.9)
-    high = cc.runout_check(1.0, 2.5, 0.25)             # accepted up to 1.25 x 1.8 = 2.25
-    assert not high.passed and high.error == pytest.approx((2.5 - 2.25) / 2.25)
+    assert inside.passed and inside.error == pytest.approx(0.075 / 0.675)
+    assert inside.reference == pytest.approx(1.575) and inside.tolerance == 1.0
+    assert "sits at 44 % of the band" in inside.note
+    edge = cc.runout_check(1.0, 2.25, 0.25)
+    assert edge.passed and edge.error == pytest.approx(1.0)
+    low = cc.runout_check(1.0, 0.8, 0.25)
+    assert not low.passed and low.error == pytest.approx(0.775 / 0.675)
+    high = cc.runout_check(1.0, 2.5, 0.25)
+    assert not high.passed and high.error == pytest.approx(0.925 / 0.675)
 
 
 def test_front_position_walks_out_from_the_column():

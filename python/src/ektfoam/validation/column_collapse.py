@@ -250,20 +250,27 @@ def analyse(case: str | Path) -> Deposit:
 
 
 def runout_check(a: float, runout: float, band: float) -> Check:
-    """``runout`` inside the experimental band ``[(1 - band) lo, (1 + band) hi]``."""
+    """``runout`` inside the experimental band ``[(1 - band) lo, (1 + band) hi]``.
+
+    The error is the distance from the centre of the accepted band in half-widths (0 at the
+    centre, 1 at either edge), so the table shows where the value sits in the band, and the
+    check passes up to 1 (issue 17: it used to print "error 0, tolerance 0" inside the band).
+    """
     lo, hi = sorted((runout_lube(a), runout_lajeunesse(a)))
     lo_t, hi_t = (1 - band) * lo, (1 + band) * hi
-    # distance outside the band, relative to the nearer bound (0 inside)
-    error = max(lo_t - runout, runout - hi_t, 0.0) / (lo_t if runout < lo_t else hi_t)
+    centre, half = 0.5 * (lo_t + hi_t), 0.5 * (hi_t - lo_t)
+    error = abs(runout - centre) / half
+    where = (runout - lo_t) / (hi_t - lo_t)
     return Check(
         "runout (L - L0)/L0",
         runout,
-        0.5 * (lo + hi),
+        centre,
         error,
-        0.0,
-        note=f"experiments {lo:.3g} (Lube 2005) .. {hi:.3g} (Lajeunesse 2005), accepted "
-        f"{lo_t:.3g} .. {hi_t:.3g}; mu(I) continuum of Lagree et al. 2011: "
-        f"{runout_lagree(a):.3g}",
+        1.0,
+        unit="half-bands",
+        note=f"accepted band {lo_t:.3g} .. {hi_t:.3g} (experiments {lo:.3g} Lube 2005 .. {hi:.3g} Lajeunesse "
+        f"2005, widened {band:g}); the value sits at {100 * where:.0f} % of the band; mu(I) continuum of "
+        f"Lagree et al. 2011: {runout_lagree(a):.3g}",
     )
 
 

@@ -58,7 +58,10 @@ def check_case(case: Path, solver: str, model: gh.Model, tol: float) -> dict[str
         p = gh.field_or_uniform(case, src, "p", N_CELLS)
         g = gh.strain_rate(case, src, N_CELLS)
         nu = gh.field_or_uniform(case, t, nu_name, N_CELLS)
-        expected = model.nu(p, kinematic, g, rho)
+        # interFoam: interface alphaWeighted (the default in a phase), with the alpha of this
+        # step (the mixture is corrected after the alpha solve, before the momentum solve)
+        a = gh.field_or_uniform(case, t, "alpha.granular", N_CELLS) if template == "column" else None
+        expected = model.nu(p, kinematic, g, rho, phase_alpha=a)
         errs["nu"] = max(errs["nu"], gh.rel_err(nu, expected))
         if model.regularisation == "cap":
             n_unclamped += int(np.sum((expected > model.reg["nuMin"]) & (expected < model.reg["nuMax"])))
@@ -141,7 +144,10 @@ def check_case_in_range(case: Path, solver: str, model: gh.Model, tol: float) ->
         held = np.minimum(I, 10.0)  # above I_max the table holds its I_max values
         nu = gh.field_or_uniform(case, t, nu_name, N_CELLS)
         p_pa = model.p_pa(p, kinematic, rho)
-        expected = model.regularise(model.mu(held) * p_pa / rho, g)
+        tau = model.mu(held) * p_pa / rho
+        if template == "column":  # interface alphaWeighted, the default in an interFoam phase
+            tau = tau / np.maximum(gh.field_or_uniform(case, t, "alpha.granular", N_CELLS), 0.01)
+        expected = model.regularise(tau, g)
         worst = max(worst, gh.rel_err(nu, expected))
         n_in += int(np.sum((I >= 1e-8) & (I <= 10)))
     assert n_in > 50, n_in

@@ -113,10 +113,16 @@ class Model:
                 return np.where(tau >= 1e150 * g, 1e150, tau / g)
         raise ValueError(self.regularisation)
 
-    def nu(self, p: np.ndarray, kinematic: bool, gamma_dot: np.ndarray, rho: float) -> np.ndarray:
+    def nu(self, p: np.ndarray, kinematic: bool, gamma_dot: np.ndarray, rho: float,
+           phase_alpha: np.ndarray | None = None, alpha_small: float = 0.01) -> np.ndarray:
+        """nu of the model; with ``phase_alpha`` (interFoam, interface alphaWeighted, the default
+        there) the stress is divided by max(alpha, alpha_small) before the regularisation."""
         p_pa = self.p_pa(p, kinematic, rho)
         I = self.inertial_number(p_pa, gamma_dot)
-        return self.regularise(self.mu(I) * p_pa / rho, gamma_dot)
+        tau = self.mu(I) * p_pa / rho
+        if phase_alpha is not None:
+            tau = tau / np.maximum(np.asarray(phase_alpha, float), alpha_small)
+        return self.regularise(tau, gamma_dot)
 
 
 # --- cases -----------------------------------------------------------------------------------

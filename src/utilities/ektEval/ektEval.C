@@ -102,6 +102,7 @@ Usage
 #include "OStringStream.H"
 #include "IStringStream.H"
 #include "granularRheology.H"
+#include "ektNonLocal.H"
 #include "tableFile.H"
 #include "logHermiteTable.H"
 
@@ -233,7 +234,13 @@ namespace
         const argList& args
     )
     {
+        // granularEKT (the non-local model) reads the same granularMuICoeffs
         const word model("granularMuI");
+        auto selects = [](const dictionary& d)
+        {
+            const word t(d.getOrDefault<word>("transportModel", word::null));
+            return t == "granularMuI" || t == "granularEKT";
+        };
 
         if (args.found("phase"))
         {
@@ -245,7 +252,7 @@ namespace
                     << " in " << props.name() << exit(FatalIOError);
             }
             const dictionary& d = props.subDict(phase);
-            if (d.getOrDefault<word>("transportModel", word::null) != model)
+            if (!selects(d))
             {
                 FatalIOErrorInFunction(d)
                     << "Sub-dictionary '" << phase << "' does not select"
@@ -254,10 +261,7 @@ namespace
             return d;
         }
 
-        if
-        (
-            props.getOrDefault<word>("transportModel", word::null) == model
-        )
+        if (selects(props))
         {
             return props;
         }
@@ -265,12 +269,7 @@ namespace
         DynamicList<word> found;
         for (const entry& e : props)
         {
-            if
-            (
-                e.isDict()
-             && e.dict().getOrDefault<word>("transportModel", word::null)
-             == model
-            )
+            if (e.isDict() && selects(e.dict()))
             {
                 found.append(e.keyword());
             }
@@ -328,6 +327,23 @@ int main(int argc, char *argv[])
         "(pressure, strain rate) pairs, e.g. '((1000 10) (500 0))':"
         " prints p gammaDot I mu alpha nu; p in Pa unless -kinematic,"
         " gammaDot [1/s]"
+    );
+    argList::addOption
+    (
+        "nonLocal",
+        "list",
+        "(p Theta gammaDot) triples, p in Pa, Theta [m2/s2], gammaDot [1/s]:"
+        " prints the closures of transportModel granularEKT (p Theta"
+        " gammaDot nu gap Lstar ell mu nuEff kappa production dissipation,"
+        " kinematic: divided by rho_p), after a '# nonLocal' line with"
+        " c1 c2 c3 c4 M K R nu_s; with -wall also B_w and the slip ratio"
+    );
+    argList::addOption
+    (
+        "wall",
+        "pair",
+        "with -nonLocal: '(specularity restitution)' of a Johnson-Jackson"
+        " wall (nu_max = nu_s)"
     );
     argList::addBoolOption
     (
@@ -527,6 +543,96 @@ int main(int argc, char *argv[])
                 printRow(row);
             }
         }
+    }
+
+    if (args.found("nonLocal"))
+    {
+        const ektTheory* theory = law.theory();
+        if (!theory)
+        {
+            FatalErrorInFunction
+                << "Option -nonLocal needs a law built on extended kinetic"
+                << " theory (EKTdirect or EKTtable)" << exit(FatalError);
+        }
+        const ektNonLocal c(*theory);
+        const List<FixedList<scalar, 3>> states
+        (
+            args.getList<FixedList<scalar, 3>>("nonLocal")
+        );
+        const bool wall = args.found("wall");
+        const Pair<scalar> jj
+        (
+            wall ? args.get<Pair<scalar>>("wall") : Pair<scalar>(1, 1)
+        );
+        std::printf
+        (
+            "# nonLocal c1 %.17g c2 %.17g c3 %.17g c4 %.17g M %.17g K %.17g"
+            " R %.17g nu_s %.17g\n",
+            c.c1(), c.c2(), c.c3(), c.c4(), c.M(), c.K(), c.R(), c.nu_s()
+        );
+        printComment
+        (
+            wall
+          ? "p Theta gammaDot nu gap Lstar ell mu nuEff kappa production"
+            " dissipation B_w slip"
+          : "p Theta gammaDot nu gap Lstar ell mu nuEff kappa production"
+            " dissipation"
+        );
+        const scalar d = rheology.d();
+        const scalar rhoP = rheology.rho_p();
+        for (const FixedList<scalar, 3>& st : states)
+        {
+            const scalar p = st[0], T = st[1], gd = st[2];
+            if (!(p >= 0) || !(T > 0) || !(gd >= 0) || !std::isfinite(p)
+             || !std::isfinite(T) || !std::isfinite(gd))
+            {
+                FatalErrorInFunction
+                    << "Option -nonLocal: (" << p << " " << T << " " << gd
+                    << ") is out of range: legal p >= 0 [Pa], Theta > 0"
+                    << " [m2/s2], gammaDot >= 0 [1/s], finite"
+                    << exit(FatalError);
+            }
+            const scalar P = max(p, rheology.pMin())/rhoP;
+            const scalar V = std::sqrt(T);
+            scalar nu, x;
+            c.volumeFraction(P/T, nu, x);
+            const scalar r = d*gd/V;
+            const scalar ell = c.ell(nu, r);
+            DynamicList<scalar> row;
+            row.append(p);
+            row.append(T);
+            row.append(gd);
+            row.append(nu);
+            row.append(x);
+            row.append(nu > ektTheory::nuFreeze ? c.Lstar(nu) : 0);
+            row.append(ell);
+            row.append(c.K()*r);
+            row.append(c.K()*d*P*rhoP/(rheology.rho()*V));
+            row.append(d*(c.c4()/c.c1())*P/V);
+            row.append(c.K()*d*P*gd*gd/V);
+            row.append((c.c3()/c.c1())*P*V/(d*ell));
+            if (wall)
+            {
+                const scalar mu = c.K()*r;
+                row.append
+                (
+                    ektNonLocal::wallB
+                    (
+                        c.c1(), nu, mu, jj.first(), jj.second(), c.nu_s()
+                    )
+                );
+                row.append
+                (
+                    ektNonLocal::slipRatio
+                    (
+                        c.c1(), nu, mu, jj.first(), c.nu_s()
+                    )
+                );
+            }
+            printRow(row);
+        }
+        std::fflush(stdout);
+        return 0;
     }
 
     if (args.found("state"))

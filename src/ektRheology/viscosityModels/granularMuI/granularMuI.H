@@ -222,7 +222,9 @@ class granularMuI
 :
     public viscosityModel
 {
-    // Private data
+protected:
+
+    // Protected data (granularEKT, the non-local model, reuses them)
 
         //- Coefficients, law and regularisation
         granularRheology rheology_;
@@ -239,10 +241,6 @@ class granularMuI
         //- Time index of the last report
         label reportedTimeIndex_;
 
-
-protected:
-
-    // Protected Data
 
         //- The viscosity
         volScalarField nu_;

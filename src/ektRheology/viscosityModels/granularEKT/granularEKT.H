@@ -1,0 +1,254 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ektFoam: granular rheology from extended kinetic
+   \\    /   O peration     | theory for OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 ektFoam authors
+-------------------------------------------------------------------------------
+License
+    This file is part of ektFoam, built on OpenFOAM.
+
+    ektFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    ektFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with ektFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::viscosityModels::granularEKT
+
+Description
+    Non-local extended kinetic theory: a viscosityModel that carries the
+    granular temperature Theta [m2/s2] (field read from 0/Theta with the
+    user's boundary conditions) and, in correct(), solves the fluctuation
+    energy balance implicitly in Theta, then forms the viscosity from it.
+    Dense-limit closures (f_i = c_i nu G, see ektNonLocal; the same
+    functions as ektfoam.theory / ektfoam.non_local, compared to 1e-12 by
+    ektEval -nonLocal in tests/openfoam/test_granular_ekt.py):
+    \verbatim
+        P        = p_Pa/rho_p        (p_Pa: granularMuI's pressure handling)
+        nu       : f1(nu) = P/Theta  (solved on the gap nu_s - nu)
+        gammaDot = strainRate()
+        ell      = max(1, L*(nu) d gammaDot/Theta^1/2) (nu > 0.49), else 1
+        (3/2) nu (dTheta/dt + U.grad Theta)
+                 = div(d (c4/c1) P/Theta^1/2 grad Theta)      conduction
+                 + K d P gammaDot^2/Theta^1/2                  production
+                 - (c3/c1) P Theta^1/2/(d ell)                 dissipation
+        nu_eff   = min(K d p_Pa/(rho Theta^1/2), nuEffMax)
+        mu       = s/p = K d gammaDot/Theta^1/2   (field muEKT)
+    \endverbatim
+    (divided through by rho_p: the balance of Jenkins & Berzi in
+    kinematic units; K = c2/c1).  Dissipation is linearised into the
+    matrix, fvm::Sp((c3/c1) P/(d ell Theta_old^1/2), Theta); production is
+    explicit; fvm::laplacian for the conduction.  In steady homogeneous
+    shear production = dissipation is the seed's Eq. 4, so the model
+    reproduces granularMuI with law EKTdirect (test to 1e-6 on nu_eff);
+    with conduction off it does so cell by cell.
+
+    Pressure: exactly as granularMuI (the same code, inherited): the field
+    named by 'pressure' in granularMuICoeffs, looked up in correct()
+    (interFoam builds the model before p exists; before the time loop a
+    missing p means pMin), kinematic [m2/s2] or Pa told by its
+    dimensions, p_Pa = max(rho p, pMin) or max(p, pMin).
+
+    Static zones, Theta -> 0, nu -> nu_s: Theta is bounded below by
+    ThetaMin after every solve and before every use (so Theta^1/2 > 0);
+    the f1 inversion maps any P/Theta in [0, inf] to nu in [0, nu_s]
+    (nu_s reached only at P/Theta = inf; the gap never goes negative),
+    L* is regular at nu_s; nu_eff is capped at nuEffMax.  pMin > 0 keeps
+    P > 0.  Cells at ThetaMin and at nuEffMax are counted and reported at
+    write times.  No NaN can leave the model: every division is by a
+    floored quantity.
+
+    Coupling: the solver's momentum equation uses the nu_eff of the last
+    correct() (lagged, as with every viscosityModel).  correct() runs
+    nThetaIter passes of (closures from the current Theta, one Theta
+    solve); the default 1 is enough for transient runs (docs/non-local.md,
+    "OpenFOAM model": measured effect of 1 vs 3 passes).  ddtTheta off
+    drops the transient term (quasi-steady Theta: use nThetaIter > 1).
+
+    The volume fraction (field nuEKT) and the stress ratio (muEKT) are
+    registered fields (written), used by the wall conditions
+    JohnsonJacksonEKTTheta and JohnsonJacksonEKTSlip, which also read the
+    constants the model registers (dictionary granularEKTConstants).
+
+Usage
+    constant/transportProperties:
+    \verbatim
+        transportModel  granularEKT;
+
+        granularMuICoeffs       // as for granularMuI; law EKTdirect or EKTtable
+        {
+            d 1e-3; rho_p 2500; rho 1500;
+            law EKTdirect; e_n 0.7; mu_p 0.5;
+            regularisation none;    // granularEKT forms nu_eff itself
+        }
+        granularEKTCoeffs
+        {
+            Theta       Theta;  // granular temperature field (default Theta)
+            ThetaMin    1e-10;  // floor [m2/s2] (default 1e-10)
+            nuEffMax    1e4;    // viscosity cap [m2/s] (default 1e4)
+            nThetaIter  1;      // Theta passes per correct() (default 1)
+            conduction  on;     // off: local balance only (default on)
+            ddtTheta    on;     // off: no transient/convection term
+        }
+    \endverbatim
+    0/Theta: a volScalarField [0 2 -2 0 0 0 0], e.g. internalField uniform
+    1e-4, walls JohnsonJacksonEKTTheta or zeroGradient, free surface
+    zeroGradient (zero flux), cyclic patches cyclic.
+
+SourceFiles
+    granularEKT.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularEKT_H
+#define granularEKT_H
+
+#include "granularMuI.H"
+#include "ektNonLocal.H"
+#include "IOdictionary.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace viscosityModels
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class granularEKT Declaration
+\*---------------------------------------------------------------------------*/
+
+class granularEKT
+:
+    public granularMuI
+{
+    // Private data
+
+        //- Theta floor [m2/s2], viscosity cap [m2/s]
+        scalar ThetaMin_;
+        scalar nuEffMax_;
+
+        //- Theta passes per correct()
+        label nThetaIter_;
+
+        //- Conduction, transient term
+        bool conduction_;
+        bool ddtTheta_;
+
+        //- The closures
+        autoPtr<ektNonLocal> closures_;
+
+        //- The granular temperature
+        volScalarField Theta_;
+
+        //- Volume fraction, stress ratio, ell (correlation length / d)
+        volScalarField nuEKT_;
+        volScalarField muEKT_;
+        volScalarField ell_;
+
+        //- Constants for the wall conditions
+        IOdictionary constants_;
+
+
+    // Private Member Functions
+
+        //- The IOobject of Theta, FatalError saying what to write if the
+        //- file is missing
+        static IOobject ThetaIO
+        (
+            const dictionary& viscosityProperties,
+            const volVectorField& U
+        );
+
+        //- Read the granularEKTCoeffs (and the closures of the law)
+        void readEKTCoeffs(const dictionary& viscosityProperties);
+
+        //- P = p_Pa/rho_p [m2/s2], with boundary values
+        tmp<volScalarField> reducedPressure() const;
+
+        //- nuEKT, muEKT, ell from P, gammaDot and Theta
+        void updateState
+        (
+            const volScalarField& P,
+            const volScalarField& gammaDot
+        );
+
+        //- One implicit solve of the Theta equation
+        void solveTheta
+        (
+            const volScalarField& P,
+            const volScalarField& gammaDot
+        );
+
+        //- nu_eff from P and Theta
+        void updateNu(const volScalarField& P);
+
+
+public:
+
+    //- Runtime type information
+    TypeName("granularEKT");
+
+    //- Name of the coefficients sub-dictionary
+    static const word coeffsName;
+
+
+    // Constructors
+
+        //- Construct from components
+        granularEKT
+        (
+            const word& name,
+            const dictionary& viscosityProperties,
+            const volVectorField& U,
+            const surfaceScalarField& phi
+        );
+
+
+    //- Destructor
+    virtual ~granularEKT() = default;
+
+
+    // Member Functions
+
+        const volScalarField& Theta() const
+        {
+            return Theta_;
+        }
+
+        const ektNonLocal& closures() const
+        {
+            return *closures_;
+        }
+
+        //- Correct Theta and the laminar viscosity
+        virtual void correct();
+
+        //- Read transportProperties dictionary
+        virtual bool read(const dictionary& viscosityProperties);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace viscosityModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -193,6 +193,15 @@ namespace
                 joined(granularRegularisation::keywords(reg)).c_str()
             );
         }
+        for (const word& model : ektIO::keywordTable("viscosityModel").sortedToc())
+        {
+            std::printf
+            (
+                "# viscosityModel %s: %s\n",
+                model.c_str(),
+                joined(ektIO::registeredKeywords("viscosityModel", model)).c_str()
+            );
+        }
         typedef muILaws::lowIBarkerGray bgType;
         for (const word& t : bgType::lowITypeNames.sortedToc())
         {

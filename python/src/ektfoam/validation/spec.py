@@ -9,6 +9,7 @@ KINDS: dict[str, str] = {
     "planeShear": "ektfoam.validation.plane_shear",
     "inclinedPlane": "ektfoam.validation.inclined_plane",
     "columnCollapse": "ektfoam.validation.column_collapse",
+    "nonLocalIncline": "ektfoam.validation.nonlocal_incline",
 }
 
 

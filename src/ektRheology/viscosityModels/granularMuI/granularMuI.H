@@ -167,6 +167,12 @@ Usage
         alphaBG | BarkerGray: branch constant alpha [-]; the join is the smallest I >= I_N with mu^2/(2n) = alphaBG | between the EKT values of mu^2/(2n) at I_freeze and at I_N (< 2); not with I_join | 1.9
         I_join | BarkerGray: join [-] | I_N <= I_join < I_freeze; not with alphaBG | from alphaBG
         writeFields | optional output fields | list of I mu alpha L pressure illPosed wellPosednessC | ()
+        Theta | granularEKT (in granularEKTCoeffs): granular temperature field [m2/s2], read from 0/<Theta> | a volScalarField [0 2 -2 0 0 0 0] | Theta
+        ThetaMin | granularEKT (in granularEKTCoeffs): floor of Theta [m2/s2] | > 0 | 1e-10
+        nuEffMax | granularEKT (in granularEKTCoeffs): cap of nu_eff [m2/s] | > 0 | 1e4
+        nThetaIter | granularEKT (in granularEKTCoeffs): Theta solves per correct() | integer 1 ... 100 | 1
+        conduction | granularEKT (in granularEKTCoeffs): the conduction term of the Theta equation | on, off | on
+        ddtTheta | granularEKT (in granularEKTCoeffs): the transient and convection terms (off: quasi-steady Theta) | on, off | on
     \endtable
     Dimensional quantities accept plain SI numbers or dimensioned entries
     ("d [0 1 0 0 0 0 0] 1e-3"); other dimensions are an error.  The

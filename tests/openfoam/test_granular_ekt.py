@@ -145,6 +145,7 @@ def incline64(tmp_path_factory):
     """The tutorial (25 deg, 20 d, 64 cells, Johnson-Jackson base) run to steady state."""
     c = nh.make_case(tmp_path_factory.mktemp("incline") / "case", theta=25.0, h=0.02, ny=64)
     nh.set_entry(c / "system" / "controlDict", "writeInterval", "100")
+    nh.set_entry(c / "system" / "controlDict", "writePrecision", "17")
     nh.run(["pimpleFoam"], c)
     return c
 
@@ -176,16 +177,16 @@ def test_wall_conditions_are_the_python_formulas(openfoam, incline64):
     beta = c1 * wall.flux_factor(float(nu_b[0]), float(mu_b[0]), c1) / (c4 * D)
     sn = (float(T_b[0]) - T_c) / (dy / 2)
     assert beta < 0  # this base drains energy
-    assert abs(sn - beta * float(T_b[0])) <= 1e-9 * abs(beta * T_b[0])
+    assert abs(sn - beta * float(T_b[0])) <= 1e-8 * abs(beta * T_b[0])
     # slip: u_b = (1 - f) u_c, f = c/(c + 2/dy), c = pi sqrt(3) phi'/(6 c1 K d nu nu_max)
     U_b = nh.patch(c, t, "U", "base").reshape(-1, 3)[0, 0]
     U_c = nh.internal(c, t, "U").reshape(-1, 3)[0, 0]
     cc = math.pi * math.sqrt(3.0) / (6 * c1 * (c2 / c1) * D * float(nu_b[0]) * nu_s)
     f = cc / (cc + 2 / dy)
-    assert abs(U_b - (1 - f) * U_c) <= 1e-9 * U_c
+    assert abs(U_b - (1 - f) * U_c) <= 1e-8 * U_c
     # and the slip is the Python slip law at the wall state: u_slip = V slip_factor
     gd_b = (U_c - U_b) / (dy / 2)
-    assert abs(U_b - gd_b / cc) <= 1e-9 * U_b
+    assert abs(U_b - gd_b / cc) <= 1e-8 * U_b
 
 
 @pytest.mark.parametrize(

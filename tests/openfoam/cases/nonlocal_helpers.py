@@ -97,7 +97,7 @@ def patch(case: Path, time: str, name: str, patch_name: str) -> np.ndarray:
     from foamlib import FoamFieldFile
 
     v = FoamFieldFile(case / time / name).boundary_field[patch_name]["value"]
-    return np.asarray(v, float)
+    return np.atleast_1d(np.asarray(v, float))
 
 
 def mean_velocity(case: Path, log: str = "log.pimpleFoam") -> tuple[np.ndarray, np.ndarray]:

@@ -36,6 +36,19 @@ def _case(dst: Path) -> Path:
     return c
 
 
+def _setup_only(src: Path, names: list[str]) -> list[str]:
+    """shutil.copytree ignore: result times, logs, processor folders."""
+    out = []
+    for n in names:
+        try:
+            if float(n) > 0:
+                out.append(n)
+        except ValueError:
+            if n.startswith(("log.", "processor")):
+                out.append(n)
+    return out
+
+
 def _rel(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
 
@@ -49,7 +62,7 @@ def serial(tmp_path_factory):
 
 def test_parallel_equals_serial(openfoam, serial, tmp_path):
     c = tmp_path / "parallel"
-    shutil.copytree(serial, c, ignore=shutil.ignore_patterns("0.*", "[1-9]*", "log.*"))
+    shutil.copytree(serial, c, ignore=_setup_only)
     shutil.rmtree(c / "0")
     shutil.copytree(c / "0.orig", c / "0")
     nh.run(["postProcess", "-func", "writeCellCentres", "-time", "0"], c)
@@ -65,7 +78,7 @@ def test_parallel_equals_serial(openfoam, serial, tmp_path):
 
 def test_restart_equals_uninterrupted(openfoam, serial, tmp_path):
     c = tmp_path / "restart"
-    shutil.copytree(serial, c, ignore=shutil.ignore_patterns("0.*", "[1-9]*", "log.*"))
+    shutil.copytree(serial, c, ignore=_setup_only)
     shutil.rmtree(c / "0")
     shutil.copytree(c / "0.orig", c / "0")
     cd = c / "system" / "controlDict"

@@ -1,7 +1,7 @@
 """Solver runs at the extremes (issue 8): the tutorials pushed to the ends of their range.
 
 Clones of tutorials/planeShear, tutorials/inclinedPlane/pimpleFoam and
-tutorials/columnCollapse, set up by ``ektfoam.cases.extremes`` (the run matrix of
+tutorials/columnCollapse, set up by ``ektfoam.studies.extremes`` (the run matrix of
 docs/extremes.md). Every run must end (``End``, no FOAM FATAL), hold only finite values in
 every field of every written time, and stay below a velocity bound justified next to each
 test; the viscosity must stay in ``[nuMin, nuMax]`` (cap) or finite and positive.
@@ -36,8 +36,9 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from ektfoam.cases import extremes as ex
+from ektfoam.studies import extremes as ex
 from ektfoam.model import EKT
+from ektfoam.wellposedness import regularisation
 
 G = 9.81
 H = 0.02                     # inclined layer depth [m]
@@ -83,7 +84,7 @@ def _I_theta_ekt(theta: float) -> float:
 
 
 def _I_theta_barker_gray(theta: float) -> float:
-    reg = M.regularisation()
+    reg = regularisation(M)
     t = math.tan(math.radians(theta))
     I = math.exp(reg.log_A - reg.alpha / t ** 2)       # mu = (alpha/(ln A - ln I))^(1/2)
     assert I < reg.I_join                               # on the branch

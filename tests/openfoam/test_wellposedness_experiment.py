@@ -12,7 +12,7 @@ under test:
 - raw EKT (C = 0.125 > 0 at I_theta = 0.0196): the perturbation grows, and the wave that
   grows has the orientation of the fastest short wave of the linearised equations
   (s = sin 2 phi = 0.202; the growth factor is checked against an independent eigenvalue
-  computation in test_wellposedness_experiment_analysis.py); it is the longest wave along
+  computation in tests/python/studies/test_wellposedness_experiment_analysis.py); it is the longest wave along
   the slope the domain holds (p = 1);
   the wavelength, in cells, is the one a second-order scheme lets grow fastest (an estimate);
 - Barker-Gray branch (C < 0): the same perturbation decays.
@@ -29,6 +29,7 @@ import pytest
 from scipy.optimize import brentq
 
 from ektfoam import EKT
+from ektfoam.wellposedness import regularisation
 from ektfoam.cases.clone import clone_case, set_entries
 
 TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "wellPosedness"
@@ -71,7 +72,7 @@ def I_theta(curve) -> float:
 def test_finite_and_still_the_bagnold_flow(runs, which):
     r = runs[which]
     ekt = EKT(0.7, 0.5)
-    I = I_theta(ekt.regularisation() if which == "BarkerGray" else ekt)
+    I = I_theta(regularisation(ekt) if which == "BarkerGray" else ekt)
     assert r["I_theta"] == pytest.approx(I, rel=1e-8)
     assert (r["C"] > 0) == (which == "raw")
     assert r["finite"] and np.all(np.isfinite(r["history"]))

@@ -5,32 +5,48 @@ Each sub-command lives in its own module exposing ``add_arguments(parser)`` and
 ``ektfoam --help`` stays fast and a broken optional dependency affects only its
 own command.
 """
+
 from __future__ import annotations
 
 import argparse
 import importlib
+import importlib.util
 import sys
+
+from .errors import CommandError
 
 #: sub-command -> (module, one-line help)
 COMMANDS: dict[str, tuple[str, str]] = {
     "figures": ("ektfoam.figures", "PNG figures of the seed theory's curves (Figs. 2-8)"),
     "table": ("ektfoam.tables.command", "write a certified mu(I), nu(I) lookup table for the C++ model"),
     "validate": ("ektfoam.validation.command", "validate a finished tutorial case against theory"),
-    "sweep": ("ektfoam.validation.sweep", "numerical rheometer: run a plane-shear case at many wall speeds"),
-    "collapse-sweep": ("ektfoam.validation.collapse_sweep",
-                       "granular column collapse at several aspect ratios vs Lube/Lajeunesse"),
+    "sweep": ("ektfoam.studies.sweep", "numerical rheometer: run a plane-shear case at many wall speeds"),
+    "collapse-sweep": (
+        "ektfoam.studies.collapse_sweep",
+        "granular column collapse at several aspect ratios vs Lube/Lajeunesse",
+    ),
     "advise": ("ektfoam.advise", "report the I range a case visits and the cheapest adequate law"),
-    "bench": ("ektfoam.bench", "whole-case speed/accuracy trade study"),
-    "nonlocal-incline": ("ektfoam.non_local.cli.incline",
-                         "steady layer on an incline from non-local EKT (profile.json + PNG)"),
+    "bench": ("ektfoam.studies.bench", "whole-case speed/accuracy trade study"),
+    "table-study": ("ektfoam.studies.table_sizes", "table node count and memory versus certified error (docs)"),
+    "extremes": ("ektfoam.studies.extremes", "solver runs at the extremes: run matrix, table and figure (docs)"),
+    "wellposedness-experiment": (
+        "ektfoam.studies.wellposedness.command",
+        "perturbation growth under mesh refinement (set up, perturb, analyse, run)",
+    ),
+    "wellposedness-table": (
+        "ektfoam.studies.wellposedness_table",
+        "Markdown table of the ill-posed bounds and Barker-Gray constants (docs)",
+    ),
+    "nonlocal-incline": (
+        "ektfoam.non_local.cli.incline",
+        "steady layer on an incline from non-local EKT (profile.json + PNG)",
+    ),
     "hstop": ("ektfoam.non_local.cli.hstop", "stopping height h_stop(theta) of non-local EKT"),
-    "nonlocal-study": ("ektfoam.studies.non_local",
-                       "non-local EKT studies: h_stop(theta), flow rule, profiles, base map (docs figures)"),
+    "nonlocal-study": (
+        "ektfoam.studies.non_local",
+        "non-local EKT studies: h_stop(theta), flow rule, profiles, base map (docs figures)",
+    ),
 }
-
-
-class CommandError(Exception):
-    """Bad input to a sub-command: printed as one line, exit code 2."""
 
 
 def _available() -> dict[str, tuple[str, str]]:
@@ -69,10 +85,7 @@ def main(argv: list[str] | None = None) -> int:
     commands = _available()
     # Import only the module of the command asked for (fast --help for the others).
     wanted = next((a for a in argv if not a.startswith("-")), None)
-    if wanted in commands:
-        parser = build_parser({wanted: commands[wanted]})
-    else:
-        parser = build_parser(commands)
+    parser = build_parser({wanted: commands[wanted]}) if wanted in commands else build_parser(commands)
     args = parser.parse_args(argv)
     if args.command is None:
         parser.print_help()

@@ -5,6 +5,7 @@ doi:10.1038/nature04801 (glass beads: mu_s = 0.38, mu_2 = 0.64, I_0 = 0.279).
 :func:`fit_jop` fits it to an :class:`ektfoam.EKT` curve on a range of I by least squares in
 relative error and reports the true maximum relative error on a dense logarithmic grid.
 """
+
 from __future__ import annotations
 
 import math
@@ -100,6 +101,11 @@ class JopForterrePouliquen:
         if not self.mu_2 > self.mu_s:
             raise ValueError(f"mu_2 = {self.mu_2!r} must be > mu_s = {self.mu_s!r}")
 
+    @property
+    def mu_inf(self) -> float:
+        """The limit of mu as I -> inf [-] (= mu_2; the name every mu(I) curve here shares)."""
+        return self.mu_2
+
     def __repr__(self) -> str:
         return f"JopForterrePouliquen(mu_s={self.mu_s!r}, mu_2={self.mu_2!r}, I_0={self.I_0!r})"
 
@@ -146,7 +152,7 @@ class JopFit(NamedTuple):
         return JopForterrePouliquen(self.mu_s, self.mu_2, self.I_0)
 
 
-def fit_jop(curve: "EKT", I_min: float, I_max: float, *, n_fit: int = 400, n_check: int = 20001) -> JopFit:
+def fit_jop(curve: EKT, I_min: float, I_max: float, *, n_fit: int = 400, n_check: int = 20001) -> JopFit:
     r"""Fit the Jop-Forterre-Pouliquen law to ``curve.mu`` on [I_min, I_max].
 
     Least squares (``scipy.optimize.least_squares``) of the relative residuals
@@ -182,7 +188,7 @@ def fit_jop(curve: "EKT", I_min: float, I_max: float, *, n_fit: int = 400, n_che
     Examples
     --------
     >>> from ektfoam import EKT
-    >>> fit = EKT(0.7, 0.5).fit_jop(1e-3, 0.5)
+    >>> fit = fit_jop(EKT(0.7, 0.5), 1e-3, 0.5)
     >>> fit.max_rel_error < 0.05
     True
     """

@@ -5,6 +5,7 @@ centres from the ``C`` field that ``writeCellCentres`` writes, so they are OpenF
 centroids; fluidfoam averages vertices without it and, in 0.3.1, reads single-line lists of 10
 or fewer vectors as empty), patch face centres from fluidfoam, solver logs from PyFoam.
 """
+
 from __future__ import annotations
 
 import os
@@ -22,9 +23,12 @@ __all__ = [
     "cell_centres",
     "scalar_field",
     "vector_field",
+    "tensor_field",
     "patch_value",
     "patch_face_centres",
     "mesh_points",
+    "LogLine",
+    "analyse_log",
     "read_log",
     "as_float",
 ]
@@ -50,7 +54,8 @@ def dictionary(path: str | os.PathLike[str]) -> dict[str, Any]:
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such dictionary")
-    out = dict(FoamFile(path).as_dict())
+    # OpenFOAM dictionaries are typed at run time: entries are checked where they are used
+    out: dict[str, Any] = {str(k): v for k, v in FoamFile(path).as_dict().items()}
     out.pop("FoamFile", None)
     return out
 
@@ -100,6 +105,13 @@ def vector_field(case: str | os.PathLike[str], time: str, name: str, ncells: int
     return v
 
 
+def tensor_field(case: str | os.PathLike[str], time: str, name: str) -> np.ndarray:
+    """Cell values of a volTensorField (fluidfoam), shape (9, ncells) or (9, 1) for a uniform one."""
+    import fluidfoam
+
+    return np.asarray(fluidfoam.readtensor(str(case), time, name, verbose=False), float).reshape(9, -1)
+
+
 def patch_value(case: str | os.PathLike[str], time: str, name: str, patch: str) -> np.ndarray:
     """Boundary values of field ``name`` on ``patch`` (foamlib), shape (nfaces, ncmpt) or (nfaces,).
 
@@ -111,7 +123,7 @@ def patch_value(case: str | os.PathLike[str], time: str, name: str, patch: str) 
     if not path.is_file():
         raise FileNotFoundError(f"{path}: field {name!r} not written at time {time}")
     f = FoamFieldFile(path)
-    bf = f.boundary_field
+    bf: Any = f.boundary_field  # patch sub-dictionaries, typed at run time
     if patch not in bf:
         raise KeyError(f"{path}: no patch {patch!r} in boundaryField (has {sorted(bf)})")
     entry = bf[patch]
@@ -155,22 +167,76 @@ class LogSummary:
     ended: bool = False
 
 
+@dataclass(frozen=True)
+class LogLine:
+    """A solver-log line to collect per time step: PyFoam ``RegExpLineAnalyzer`` arguments.
+
+    ``regexp`` marks each number with ``(%f%)``; ``titles`` names them; ``accumulation``
+    (e.g. ``"max"``) combines several matches in one step; ``name`` is the analyzer's own name
+    (default: the key it is registered under).
+    """
+
+    regexp: str
+    titles: tuple[str, ...]
+    accumulation: str | None = None
+    name: str | None = None
+
+
+def analyse_log(
+    path: str | os.PathLike[str], *, timelines: bool = True, lines: Mapping[str, LogLine] | None = None
+) -> Any:
+    """Run PyFoam's ``BoundingLogAnalyzer`` over a solver log (nothing is written to the case).
+
+    Parameters
+    ----------
+    path : path
+        The log file.
+    timelines : bool
+        Keep the per-step histories (``analyzer.getAnalyzer(name).lines``).
+    lines : mapping of str to LogLine, optional
+        Extra lines to collect, each under its key (``analyzer.getAnalyzer(key)``).
+
+    Returns
+    -------
+    PyFoam.LogAnalysis.BoundingLogAnalyzer.BoundingLogAnalyzer
+        The analyzer, after the whole log.
+
+    Raises
+    ------
+    FileNotFoundError
+        No such log.
+    """
+    from PyFoam.LogAnalysis.BoundingLogAnalyzer import BoundingLogAnalyzer
+    from PyFoam.LogAnalysis.RegExpLineAnalyzer import RegExpLineAnalyzer
+
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no such log")
+    analyzer = BoundingLogAnalyzer(doTimelines=timelines, doFiles=False)
+    for key, line in (lines or {}).items():
+        extra = {} if line.accumulation is None else {"accumulation": line.accumulation}
+        analyzer.addAnalyzer(
+            key,
+            RegExpLineAnalyzer(
+                line.name or key, line.regexp, titles=list(line.titles), doTimelines=True, doFiles=False, **extra
+            ),
+        )
+    with open(path, errors="replace") as fh:
+        analyzer.analyze(fh)
+    return analyzer
+
+
 def read_log(path: str | os.PathLike[str]) -> LogSummary:
     """Analyse a solver log with PyFoam's ``BoundingLogAnalyzer`` (nothing written to the case).
 
     ``ended`` is True when the log contains OpenFOAM's closing ``End`` line and no FOAM FATAL.
     """
-    from PyFoam.LogAnalysis.BoundingLogAnalyzer import BoundingLogAnalyzer
-
     path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"{path}: no such log")
-    analyzer = BoundingLogAnalyzer(doTimelines=True, doFiles=False)
-    with open(path, errors="replace") as fh:
-        analyzer.analyze(fh)
+    analyzer = analyse_log(path)
     data: Mapping[str, Any] = analyzer.collectData()
     linear = {
-        k: float(v) for k, v in data.get("Linear", {}).items()
+        k: float(v)
+        for k, v in data.get("Linear", {}).items()
         if not (k.endswith("_final") or k.endswith("_iterations"))
     }
     lines = analyzer.getAnalyzer("Linear").lines

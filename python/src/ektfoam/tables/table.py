@@ -2,10 +2,10 @@
 
 See ``docs/tables.md`` for the specification shared with the C++ reader.
 """
+
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -46,7 +46,7 @@ class Segment:
 
     @property
     def nodes(self) -> NDArray[np.float64]:
-        return self.s0 + np.arange(self.n + 1) * self.h
+        return np.asarray(self.s0 + np.arange(self.n + 1) * self.h, dtype=np.float64)
 
     def check(self, where: str) -> None:
         names = ("mu", "dmu", "alpha", "dalpha")
@@ -69,10 +69,14 @@ class Segment:
             raise TableError(f"{where}: mu decreases between nodes {bad} and {bad + 1} (mu(I) must be non-decreasing)")
         if np.any(np.diff(self.alpha) > 0):
             bad = int(np.flatnonzero(np.diff(self.alpha) > 0)[0])
-            raise TableError(f"{where}: alpha increases between nodes {bad} and {bad + 1} (alpha(I) must be non-increasing)")
+            raise TableError(
+                f"{where}: alpha increases between nodes {bad} and {bad + 1} (alpha(I) must be non-increasing)"
+            )
 
 
-def hermite(s: NDArray[np.float64], seg: Segment, y: NDArray[np.float64], m: NDArray[np.float64]) -> NDArray[np.float64]:
+def hermite(
+    s: NDArray[np.float64], seg: Segment, y: NDArray[np.float64], m: NDArray[np.float64]
+) -> NDArray[np.float64]:
     """Cubic Hermite interpolation on one segment (docs/tables.md, same operation order as C++)."""
     h = seg.h
     rh = 1.0 / h
@@ -166,8 +170,8 @@ class Table:
         y_lo = getattr(first, which)[0]
         y_hi = getattr(last, which)[-1]
         y_s = self.mu_s if which == "mu" else self.alpha_s
-        lo = I < self.I_min
-        hi = I >= self.I_max
+        lo = self.I_min > I
+        hi = self.I_max <= I
         inside = ~(lo | hi)
         if np.any(inside):
             s = np.log(I[inside])
@@ -198,15 +202,3 @@ class Table:
         return self._evaluate(I, "alpha")
 
     alpha = volume_fraction
-
-    # -- file ----------------------------------------------------------------
-    def write(self, path) -> None:
-        from .io import write_table
-
-        write_table(self, path)
-
-    @classmethod
-    def read(cls, path, *, expect: Mapping[str, float] | None = None) -> "Table":
-        from .io import read_table
-
-        return read_table(path, expect=expect)

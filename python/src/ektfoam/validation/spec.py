@@ -1,16 +1,39 @@
 """Read a case's validation spec, ``system/ektValidation`` (an OpenFOAM dictionary)."""
+
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-#: kind keyword in system/ektValidation -> module under ektfoam.validation
+#: kind keyword in system/ektValidation -> module with ``validate(case, spec, outdir)``: the
+#: tutorials' kinds; other modules add theirs with :func:`register_kind` (docs/architecture.md)
 KINDS: dict[str, str] = {
     "planeShear": "ektfoam.validation.plane_shear",
     "inclinedPlane": "ektfoam.validation.inclined_plane",
     "columnCollapse": "ektfoam.validation.column_collapse",
     "nonLocalIncline": "ektfoam.validation.nonlocal_incline",
 }
+
+
+def register_kind(kind: str, module: str) -> None:
+    """Make ``kind`` (the ``kind`` keyword of ``system/ektValidation``) validated by ``module``.
+
+    ``module`` (an importable name, usually the caller's ``__name__``) must define
+    ``validate(case, spec, outdir) -> list[Check]``. A kind can be registered again only with
+    the same module.
+
+    Raises
+    ------
+    ValueError
+        ``kind`` is not a non-empty word, or is already validated by another module.
+    """
+    if not (isinstance(kind, str) and kind.isidentifier()):
+        raise ValueError(f"validation kind {kind!r} must be a non-empty word (letters, digits, _)")
+    known = KINDS.get(kind)
+    if known is not None and known != module:
+        raise ValueError(f"validation kind {kind!r} is already validated by {known}")
+    KINDS[kind] = module
 
 
 def read_spec(case: str | Path) -> dict[str, Any]:
@@ -28,12 +51,29 @@ def read_spec(case: str | Path) -> dict[str, Any]:
     case = Path(case)
     path = case / "system" / "ektValidation"
     if not path.is_file():
-        raise FileNotFoundError(
-            f"{path}: no validation spec (a dictionary with 'kind' one of {sorted(KINDS)})"
-        )
-    spec = dict(FoamFile(path).as_dict())
+        raise FileNotFoundError(f"{path}: no validation spec (a dictionary with 'kind' one of {sorted(KINDS)})")
+    spec: dict[str, Any] = {str(k): v for k, v in FoamFile(path).as_dict().items()}
     spec.pop("FoamFile", None)
     kind = spec.get("kind")
     if kind not in KINDS:
         raise ValueError(f"{path}: kind {kind!r} is not one of {sorted(KINDS)}")
     return spec
+
+
+def tolerances(spec: Mapping[str, Any], defaults: Mapping[str, float]) -> dict[str, float]:
+    """The tolerances of a validation: ``defaults``, each overridden by the spec's entry of that name.
+
+    Raises
+    ------
+    ValueError
+        An entry that is not a number, or not > 0.
+    """
+    from ..cases.read import as_float
+
+    out = dict(defaults)
+    for key in defaults:
+        if key in spec:
+            out[key] = as_float(spec[key], f"system/ektValidation: {key}")
+            if not out[key] > 0:
+                raise ValueError(f"system/ektValidation: {key} = {out[key]:g} must be > 0")
+    return out

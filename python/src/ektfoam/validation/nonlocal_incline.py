@@ -16,6 +16,7 @@ Checks (tolerances in system/ektValidation):
   thick where nu falls to 0; the top cell cannot carry it);
 - ``steadyChange``: relative change of the mean velocity over the last 10 % of the run.
 """
+
 from __future__ import annotations
 
 import math
@@ -27,30 +28,32 @@ import numpy as np
 from ..cases.read import as_float, cell_centres, dictionary, latest_time, scalar_field, vector_field
 from .inclined_plane import mean_velocity_history
 from .report import Check
+from .spec import tolerances
 
 DEFAULTS = {"profileRms": 0.01, "ThetaRms": 0.02, "nuRms": 0.01, "nuSkin": 1.0, "steadyChange": 1e-4}
 
 
-def base_wall(case: Path, time: str):
+def base_wall(case: Path, time: str) -> Any:
     """The reference wall of the case's base patch, from the U and Theta conditions of ``time``."""
     from foamlib import FoamFile
 
     from ..non_local import JohnsonJackson, NoSlipAdiabatic
 
-    u = dict(FoamFile(case / time / "U")["boundaryField"]["base"])
-    t = dict(FoamFile(case / time / "Theta")["boundaryField"]["base"])
+    bu: Any = FoamFile(case / time / "U")["boundaryField"]
+    bt: Any = FoamFile(case / time / "Theta")["boundaryField"]
+    u, t = dict(bu["base"]), dict(bt["base"])
     ut, tt = str(u["type"]), str(t["type"])
     if ut == "JohnsonJacksonEKTSlip" and tt == "JohnsonJacksonEKTTheta":
         if float(u["specularity"]) != float(t["specularity"]):
             raise ValueError(f"{case}: base specularity differs between U and Theta")
         nm = t.get("nu_max")
-        return JohnsonJackson(float(t["specularity"]), float(t["restitution"]),
-                              None if nm is None else float(nm))
+        return JohnsonJackson(float(t["specularity"]), float(t["restitution"]), None if nm is None else float(nm))
     if ut == "noSlip" and tt == "zeroGradient":
         return NoSlipAdiabatic()
     raise ValueError(
         f"{case}: base conditions U {ut}, Theta {tt}: the reference knows JohnsonJacksonEKTSlip + "
-        "JohnsonJacksonEKTTheta or noSlip + zeroGradient")
+        "JohnsonJacksonEKTTheta or noSlip + zeroGradient"
+    )
 
 
 def read_case(case: str | Path, time: str | None = None) -> dict[str, Any]:
@@ -72,14 +75,21 @@ def read_case(case: str | Path, time: str | None = None) -> dict[str, Any]:
     n = C.shape[1]
     order = np.argsort(C[1])
     return {
-        "case": case, "time": time, "theta": as_float(slope["theta"], "theta"),
-        "g": as_float(slope["g"], "g"), "h": y1 - y0, "y": C[1][order] - y0,
+        "case": case,
+        "time": time,
+        "theta": as_float(slope["theta"], "theta"),
+        "g": as_float(slope["g"], "g"),
+        "h": y1 - y0,
+        "y": C[1][order] - y0,
         "u": vector_field(case, time, "U", n)[0][order],
         "T": scalar_field(case, time, "Theta", n)[order],
         "nu": scalar_field(case, time, "nuEKT", n)[order],
-        "d": as_float(co["d"], "d"), "rho_p": as_float(co["rho_p"], "rho_p"),
-        "rho": as_float(co["rho"], "rho"), "e_n": as_float(co["e_n"], "e_n"),
-        "mu_p": as_float(co["mu_p"], "mu_p"), "base": base_wall(case, time),
+        "d": as_float(co["d"], "d"),
+        "rho_p": as_float(co["rho_p"], "rho_p"),
+        "rho": as_float(co["rho"], "rho"),
+        "e_n": as_float(co["e_n"], "e_n"),
+        "mu_p": as_float(co["mu_p"], "mu_p"),
+        "base": base_wall(case, time),
     }
 
 
@@ -87,8 +97,15 @@ def reference(c: dict[str, Any]):
     """The non-local reference Profile of the case (constant density)."""
     from ..non_local import Grains, incline
 
-    return incline(Grains(c["e_n"], c["mu_p"], c["d"], c["rho_p"]), c["theta"], c["h"], c["base"],
-                   g=c["g"], density="constant", rho=c["rho"])
+    return incline(
+        Grains(c["e_n"], c["mu_p"], c["d"], c["rho_p"]),
+        c["theta"],
+        c["h"],
+        c["base"],
+        g=c["g"],
+        density="constant",
+        rho=c["rho"],
+    )
 
 
 def errors(c: dict[str, Any], ref, nu_skin: float = 1.0) -> dict[str, float]:
@@ -101,7 +118,8 @@ def errors(c: dict[str, Any], ref, nu_skin: float = 1.0) -> dict[str, float]:
         "u": float(np.sqrt(np.mean((c["u"] - ur) ** 2)) / ref.u_surface),
         "T": float(np.sqrt(np.mean((c["T"] - Tr) ** 2)) / np.max(ref.T)),
         "nu": float(np.sqrt(np.mean((c["nu"][deep] - nr[deep]) ** 2))),
-        "u_top": float(c["u"][-1]), "u_top_ref": float(ur[-1]),
+        "u_top": float(c["u"][-1]),
+        "u_top_ref": float(ur[-1]),
     }
 
 
@@ -112,8 +130,11 @@ def _plot(c: dict[str, Any], ref, outdir: Path) -> Path:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(1, 3, figsize=(11.5, 4.0), constrained_layout=True)
-    for a, key, ref_v, label in ((ax[0], "u", ref.u, "u [m/s]"), (ax[1], "T", ref.T, r"$\Theta$ [m$^2$/s$^2$]"),
-                                 (ax[2], "nu", ref.nu, r"$\nu$")):
+    for a, key, ref_v, label in (
+        (ax[0], "u", ref.u, "u [m/s]"),
+        (ax[1], "T", ref.T, r"$\Theta$ [m$^2$/s$^2$]"),
+        (ax[2], "nu", ref.nu, r"$\nu$"),
+    ):
         a.plot(ref_v, ref.y / c["h"], "k-", label="ektfoam nonlocal-incline")
         a.plot(c[key], c["y"] / c["h"], "o", ms=3, mfc="none", label=f"granularEKT ({c['y'].size} cells)")
         a.set_xlabel(label)
@@ -127,18 +148,31 @@ def _plot(c: dict[str, Any], ref, outdir: Path) -> Path:
 
 
 def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
-    tol = {k: float(spec.get(k, v)) for k, v in DEFAULTS.items()}
+    tol = tolerances(spec, DEFAULTS)
     c = read_case(case)
     ref = reference(c)
     e = errors(c, ref, tol["nuSkin"])
     _plot(c, ref, outdir)
     checks = [
-        Check("velocity profile RMS / u_ref(h)", e["u_top"], e["u_top_ref"], e["u"], tol["profileRms"],
-              note=f"{c['y'].size} cells, theta {c['theta']:g} deg, h {c['h'] / c['d']:g} d"),
-        Check("Theta profile RMS / max Theta_ref", float(np.max(c["T"])), float(np.max(ref.T)), e["T"],
-              tol["ThetaRms"]),
-        Check("nu RMS (deeper than nuSkin d)", float(np.mean(c["nu"])), float(np.mean(ref.nu)), e["nu"],
-              tol["nuRms"], unit="abs"),
+        Check(
+            "velocity profile RMS / u_ref(h)",
+            e["u_top"],
+            e["u_top_ref"],
+            e["u"],
+            tol["profileRms"],
+            note=f"{c['y'].size} cells, theta {c['theta']:g} deg, h {c['h'] / c['d']:g} d",
+        ),
+        Check(
+            "Theta profile RMS / max Theta_ref", float(np.max(c["T"])), float(np.max(ref.T)), e["T"], tol["ThetaRms"]
+        ),
+        Check(
+            "nu RMS (deeper than nuSkin d)",
+            float(np.mean(c["nu"])),
+            float(np.mean(ref.nu)),
+            e["nu"],
+            tol["nuRms"],
+            unit="abs",
+        ),
     ]
     logs = sorted(Path(case).glob("log.pimpleFoam*")) + sorted(Path(case).glob("log.*Foam"))
     if logs:
@@ -146,8 +180,9 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
         if t.size > 10:
             k = int(0.9 * t.size)
             change = abs(um[-1] - um[k]) / max(abs(um[-1]), 1e-300)
-            checks.append(Check("mean velocity change, last 10 %", float(um[-1]), float(um[k]), change,
-                                tol["steadyChange"]))
+            checks.append(
+                Check("mean velocity change, last 10 %", float(um[-1]), float(um[k]), change, tol["steadyChange"])
+            )
     if not math.isfinite(e["u"]):
         raise ValueError(f"{case}: non-finite velocity error")
     return checks

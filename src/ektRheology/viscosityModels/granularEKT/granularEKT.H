@@ -74,8 +74,10 @@ Description
     Coupling: the solver's momentum equation uses the nu_eff of the last
     correct() (lagged, as with every viscosityModel).  correct() runs
     nThetaIter passes of (closures from the current Theta, one Theta
-    solve); the default 1 is enough for transient runs (docs/non-local.md,
-    "OpenFOAM model": measured effect of 1 vs 3 passes).  ddtTheta off
+    solve).  Measured (32-cell inclined column from rest, docs/non-local.md):
+    1 and 3 passes give the same steady state (2e-8 in u, 3e-8 in Theta);
+    with 1 pass the start-up lags (mean velocity 38 % lower at 0.1 s,
+    3.5 % at 1 s, 0.04 % at 5 s), 3 passes cost 14 % more.  ddtTheta off
     drops the transient term (quasi-steady Theta: use nThetaIter > 1).
 
     The volume fraction (field nuEKT) and the stress ratio (muEKT) are

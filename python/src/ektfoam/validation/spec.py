@@ -13,6 +13,7 @@ KINDS: dict[str, str] = {
     "inclinedPlane": "ektfoam.validation.inclined_plane",
     "columnCollapse": "ektfoam.validation.column_collapse",
     "nonLocalIncline": "ektfoam.validation.nonlocal_incline",
+    "nonLocalHstop": "ektfoam.validation.nonlocal_hstop",
 }
 
 

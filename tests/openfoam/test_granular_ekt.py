@@ -216,3 +216,29 @@ def test_missing_theta_says_what_to_write(openfoam, tmp_path):
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
     assert "Write 0/Theta" in out and "[0 2 -2 0 0 0 0]" in out, out[-2000:]
+
+
+def test_feeding_wall_condition(openfoam, tmp_path):
+    """A smooth, nearly elastic base (specularity 0.2, e_w 0.9) feeds energy (beta > 0): the
+    explicit branch of JohnsonJacksonEKTTheta still satisfies snGrad Theta = beta Theta_b at
+    steady state (the Python solver finds no steady state for this base at 20 d, so there is no
+    profile to compare)."""
+    c = nh.make_case(tmp_path / "feed", theta=25.0, h=0.02, ny=32)
+    for f in ("U", "Theta"):
+        p = c / "0" / f
+        p.write_text(p.read_text().replace("specularity     1;", "specularity     0.2;")
+                     .replace("restitution     0.7;", "restitution     0.9;"))
+    nh.set_entry(c / "system" / "controlDict", "writeInterval", "100")
+    nh.set_entry(c / "system" / "controlDict", "writePrecision", "17")
+    nh.run(["pimpleFoam"], c)
+    t = nh.times(c)[-1]
+    c1, c2, c3, c4 = theory.nuG_coefficients(E_N, MU_P)
+    wall = nl.JohnsonJackson(0.2, 0.9).with_nu_max(theory.shear_rigidity(MU_P))
+    nu_b = float(nh.patch(c, t, "nuEKT", "base")[0])
+    mu_b = float(nh.patch(c, t, "muEKT", "base")[0])
+    T_b = float(nh.patch(c, t, "Theta", "base")[0])
+    T_c = float(nh.internal(c, t, "Theta")[0])
+    beta = c1 * wall.flux_factor(nu_b, mu_b, c1) / (c4 * D)
+    sn = (T_b - T_c) / (0.02 / 32 / 2)
+    assert beta > 0 and T_b > T_c
+    assert abs(sn - beta * T_b) <= 1e-6 * beta * T_b

@@ -11,9 +11,15 @@ from __future__ import annotations
 import argparse
 import importlib
 import importlib.util
+import os
+import shutil
 import sys
+from pathlib import Path
 
 from .errors import CommandError
+
+#: argument names that are outputs of a sub-command: what a failed run created there is removed
+OUTPUT_OPTIONS: tuple[str, ...] = ("output", "work", "json", "docs")
 
 #: sub-command -> (module, one-line help)
 COMMANDS: dict[str, tuple[str, str]] = {
@@ -90,11 +96,62 @@ def main(argv: list[str] | None = None) -> int:
     if args.command is None:
         parser.print_help()
         return 2
+    created = _new_outputs(args)
     try:
         return int(importlib.import_module(args._module).run(args) or 0)
-    except (CommandError, ValueError, FileNotFoundError) as exc:
-        print(f"ektfoam {args.command}: error: {exc}", file=sys.stderr)
-        return 2
+    except BaseException as exc:  # every failure: one line, no traceback, no partial output
+        _remove(created)
+        if isinstance(exc, SystemExit):
+            raise
+        if os.environ.get("EKTFOAM_DEBUG"):
+            raise
+        code, text = _one_line(exc)
+        print(f"ektfoam {args.command}: error: {text}", file=sys.stderr)
+        return code
+
+
+def _new_outputs(args: argparse.Namespace) -> list[Path]:
+    """The outermost not-yet-existing folder or file of each output argument (to remove on failure)."""
+    found = []
+    for name in OUTPUT_OPTIONS:
+        value = getattr(args, name, None)
+        if not isinstance(value, (str, os.PathLike)):
+            continue
+        path = Path(value).absolute()
+        if path.exists():
+            continue
+        top = path
+        while not top.parent.exists() and top.parent != top:
+            top = top.parent
+        found.append(top)
+    return found
+
+
+def _remove(paths: list[Path]) -> None:
+    for path in paths:
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path, ignore_errors=True)
+        elif path.exists() or path.is_symlink():
+            path.unlink()
+
+
+def _one_line(exc: BaseException) -> tuple[int, str]:
+    """(exit code, one-line message): 2 for bad input, 1 for a failed run or an internal error."""
+    from .cases.runner import CaseError
+
+    if isinstance(exc, KeyboardInterrupt):
+        return 1, "interrupted"
+    if isinstance(exc, OSError) and exc.filename is not None:
+        where = f"'{exc.filename}'" + (f" -> '{exc.filename2}'" if exc.filename2 else "")
+        return 2, f"{where}: {exc.strerror or exc}"
+    first = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+    if isinstance(exc, (CommandError, ValueError, OSError)):
+        return 2, first
+    if isinstance(exc, CaseError):
+        return 1, first
+    if isinstance(exc, ImportError):
+        return 1, f"{first} (install the missing package; see README)"
+    return 1, f"internal error ({type(exc).__name__}: {first}); rerun with EKTFOAM_DEBUG=1 for the traceback"
 
 
 if __name__ == "__main__":

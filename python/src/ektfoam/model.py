@@ -608,7 +608,8 @@ class EKT:
         (0.0, inf)
         """
         nua = self._check_nu(nu)
-        return _scalar_out(np.exp(self._forward_lnI(self.nu_s - nua, nua)))
+        with np.errstate(over="ignore"):  # nu below ~1e-308: I beyond the largest double is inf
+            return _scalar_out(np.exp(self._forward_lnI(self.nu_s - nua, nua)))
 
     def inertial_number_from_gap(self, gap: npt.ArrayLike) -> FloatOrArray:
         """Inertial number (Eq. 9) from the gap ``x = nu_s - nu``: the I -> 0 form of :meth:`inertial_number`.
@@ -639,7 +640,8 @@ class EKT:
             raise ValueError(
                 f"gap = {float(xa[bad].flat[0])!r} is outside the legal range [0, nu_s = {self.nu_s!r}] (gap = nu_s - nu)"
             )
-        return _scalar_out(np.exp(self._forward_lnI(xa, self.nu_s - xa)))
+        with np.errstate(over="ignore"):  # nu_s - gap below ~1e-308: I = inf
+            return _scalar_out(np.exp(self._forward_lnI(xa, self.nu_s - xa)))
 
     def _Lstar_terms(self, nua: npt.NDArray[np.float64]) -> tuple[npt.NDArray[np.bool_], npt.NDArray[np.float64]]:
         """(mask nu > 0.49, L* there from theory.L_star; 1 elsewhere as placeholder)."""

@@ -142,7 +142,15 @@ void Foam::ektIO::rangeError
 {
     FatalIOErrorInFunction(dict)
         << "Entry '" << key << "' (" << meaning.c_str() << ") = " << num(value).c_str()
-        << " is out of range: legal " << legal.c_str() << nl
+        << " is out of range: legal " << legal.c_str()
+        << (
+               value == 0
+             ? " (OpenFOAM reads a number of magnitude below about 1e-300"
+               " as 0: if you typed such a number, it is too small for"
+               " the reader)"
+             : ""
+           )
+        << nl
         << "    in dictionary " << dict.name() << nl
         << exit(FatalIOError);
 }

@@ -200,10 +200,12 @@ void Foam::ektTheory::lnIDilute
     scalar& dlnIdu
 ) const
 {
+    // In logs: nu^2 underflows to 0 for I above ~1e154 (log(0) then traps);
+    // exp(u) itself may underflow to 0, where P = 1 (the ideal gas)
     const scalar nu = std::exp(u);
     const scalar P = csP(nu);
 
-    lnI = 0.5*(lnR_ - std::log(C1_*nu*nu*P));
+    lnI = 0.5*(lnR_ - std::log(C1_) - 2.0*u - std::log(P));
     dlnIdu = -(1.0 + 0.5*nu*csdP(nu)/P);
 }
 

@@ -71,6 +71,8 @@ Foam::granularRheology::granularRheology()
     rhoP_(0),
     rho_(0),
     pMin_(0),
+    dSqrtRhoP_(0),
+    gammaDotSafe_(0),
     pName_("p"),
     law_(),
     muRest_(0),
@@ -86,6 +88,8 @@ Foam::granularRheology::granularRheology(const dictionary& viscosityProperties)
     rhoP_(0),
     rho_(0),
     pMin_(0),
+    dSqrtRhoP_(0),
+    gammaDotSafe_(0),
     pName_("p"),
     law_(),
     muRest_(0),
@@ -203,8 +207,44 @@ Foam::FixedList<bool, Foam::granularRheology::nOutputFields>
 Foam::granularRheology::readWriteFields(const dictionary& coeffs)
 {
     FixedList<bool, nOutputFields> write(false);
-    if (ektIO::find(coeffs, "writeFields"))
+    const entry* ePtr = ektIO::find(coeffs, "writeFields");
+    if (ePtr)
     {
+        // A bare word (writeFields I;) or a number is not a list: say so
+        // with the form, not OpenFOAM's "expected '(' found word"
+        const bool isList =
+            ePtr->isStream() && !ePtr->stream().empty()
+         && ePtr->stream()[0].isPunctuation()
+         && ePtr->stream()[0].pToken() == token::BEGIN_LIST;
+        const bool isSizedList =
+            ePtr->isStream() && ePtr->stream().size() > 1
+         && ePtr->stream()[0].isLabel()
+         && ePtr->stream()[1].isPunctuation()
+         && ePtr->stream()[1].pToken() == token::BEGIN_LIST;
+        if (!isList && !isSizedList)
+        {
+            OStringStream typed;
+            if (ePtr->isStream())
+            {
+                const ITstream& is = ePtr->stream();
+                forAll(is, ti)
+                {
+                    typed << (ti ? " " : "") << is[ti];
+                }
+            }
+            else
+            {
+                typed << "{...}";
+            }
+            FatalIOErrorInFunction(coeffs)
+                << "Entry 'writeFields' is '" << typed.str().c_str()
+                << "', not a list: write it in parentheses, e.g."
+                << " writeFields (" << typed.str().c_str() << ");"
+                << nl << nl << "Valid fields: "
+                << flatOutput(outputFieldNames.sortedToc()) << nl
+                << "    in dictionary " << coeffs.name() << nl
+                << exit(FatalIOError);
+        }
         const wordList names(coeffs.get<wordList>("writeFields"));
         for (const word& n : names)
         {
@@ -283,6 +323,19 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
         "grain material density [kg/m3]"
     );
     const scalar rho = readBulkDensity(viscosityProperties, coeffs);
+    if (rho > rhoP)
+    {
+        // The bulk density is nu rho_p with a solid fraction nu <= 1
+        FatalIOErrorInFunction(coeffs)
+            << "Bulk density 'rho' = " << ektIO::num(rho).c_str()
+            << " kg/m3 is larger than the grain density 'rho_p' = "
+            << ektIO::num(rhoP).c_str() << " kg/m3: a solid fraction"
+            << " rho/rho_p = " << ektIO::num(rho/rhoP).c_str()
+            << " > 1; legal 0 < rho <= rho_p (rho = nu rho_p, nu the"
+            << " solid volume fraction)" << nl
+            << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
 
     // Pressure
     const scalar pMin = ektIO::getScalarOrDefault
@@ -295,6 +348,22 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
         1e-3
     );
     const word pName(ektIO::getWordOrDefault(coeffs, "pressure", "p"));
+
+    // I = gammaDot d sqrt(rho_p/p_Pa) <= gammaDot d sqrt(rho_p/pMin): the
+    // factor must be finite (the law then takes any finite I)
+    const scalar dSqrtRhoP = d*std::sqrt(rhoP);
+    const scalar cMax = dSqrtRhoP/std::sqrt(pMin);
+    if (!std::isfinite(dSqrtRhoP) || !(cMax < 1e30))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Entries 'd' = " << ektIO::num(d).c_str() << " m, 'rho_p' = "
+            << ektIO::num(rhoP).c_str() << " kg/m3 and 'pMin' = "
+            << ektIO::num(pMin).c_str() << " Pa give I/gammaDot = d"
+            << " sqrt(rho_p/pMin) = " << ektIO::num(cMax).c_str()
+            << " s, too large to form I: legal d sqrt(rho_p/pMin) < 1e30 s"
+            << nl << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
 
     // Optional output: the names now, whether the law defines them below
     const FixedList<bool, nOutputFields> write(readWriteFields(coeffs));
@@ -317,6 +386,8 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
     rhoP_ = rhoP;
     rho_ = rho;
     pMin_ = pMin;
+    dSqrtRhoP_ = dSqrtRhoP;
+    gammaDotSafe_ = std::numeric_limits<scalar>::max()/max(cMax, 1.0);
     pName_ = pName;
     law_ = std::move(law);
     reg_ = std::move(reg);
@@ -339,21 +410,35 @@ void Foam::granularRheology::evaluate
     UList<scalar>* alphaPtr,
     UList<scalar>* LPtr,
     label& nCap,
-    label& nFloor
+    label& nFloor,
+    label* nPFloorPtr
 ) const
 {
     const label n = p.size();
     const scalar pFactor = kinematic ? rho_ : 1.0;
-    const scalar sqrtRhoP = std::sqrt(rhoP_);
+    const scalar big = std::numeric_limits<scalar>::max();
+    // |p| above this overflows rho p (kinematic p): held at the largest Pa
+    const scalar pSafe = big/pFactor;
+    label nPFloor = 0;
 
     for (label i = 0; i < n; ++i)
     {
-        const scalar pi = pFactor*p[i];
-        const scalar pp = (pi > pMin_) ? pi : pMin_;    // NaN -> pMin
-        const scalar g = (gammaDot[i] >= 0) ? gammaDot[i] : 0;  // NaN -> 0
+        // std::isfinite first: a comparison with NaN raises SIGFPE under
+        // FOAM_SIGFPE (the caller refuses non-finite fields before this)
+        const scalar pk = std::isfinite(p[i]) ? p[i] : 0;
+        const scalar pi = (pk < pSafe) ? pFactor*pk : big;
+        const scalar pp = (pi > pMin_) ? pi : pMin_;
+        nPFloor += (pi > pMin_) ? 0 : 1;
+        const scalar gd = std::isfinite(gammaDot[i]) ? gammaDot[i] : 0;
+        const scalar g = (gd > 0) ? gd : 0;
         gammaDot[i] = g;
         pPa[i] = pp;
-        I[i] = g*d_*sqrtRhoP/std::sqrt(pp);
+        const scalar c = dSqrtRhoP_/std::sqrt(pp);
+        I[i] = (g <= gammaDotSafe_ || g <= big/c) ? g*c : big;
+    }
+    if (nPFloorPtr)
+    {
+        *nPFloorPtr += nPFloor;
     }
 
     law_->evaluate(I, mu, alphaPtr, LPtr);
@@ -365,6 +450,30 @@ void Foam::granularRheology::evaluate
         nu[i] = max(mu[i], muRest_)*pPa[i]*rRho;
     }
     reg_->nu(nu, gammaDot, nu, nCap, nFloor);
+}
+
+
+Foam::label Foam::granularRheology::nNonFinite(const UList<scalar>& values)
+{
+    label n = 0;
+    for (const scalar v : values)
+    {
+        n += std::isfinite(v) ? 0 : 1;
+    }
+    return n;
+}
+
+
+Foam::label Foam::granularRheology::nNonFinite(const UList<vector>& values)
+{
+    label n = 0;
+    for (const vector& v : values)
+    {
+        n +=
+            (std::isfinite(v.x()) && std::isfinite(v.y())
+          && std::isfinite(v.z())) ? 0 : 1;
+    }
+    return n;
 }
 
 

@@ -49,9 +49,15 @@ Description
     changes cells with I < 2.2e-308 (at rest): the branch reaches 0 only
     at ln I = -inf, and a zero stress would give nu = 0 with additive and
     Papanastasiou (a singular momentum matrix in a steady solver).
-    gammaDot is OpenFOAM's strainRate() = sqrt(2)|symm(grad U)|; values that
-    are negative or not a number are taken as 0, the pressure floor pMin > 0
-    keeps I and nu finite: no NaN or Inf leaves the model.
+    gammaDot is OpenFOAM's strainRate() = sqrt(2)|symm(grad U)|; negative
+    values are taken as 0, the pressure floor pMin > 0 keeps I and nu
+    finite, a product gammaDot d (rho_p/p_Pa)^1/2 or rho p above the
+    largest double is held there (the law's I -> inf limit): no NaN or Inf
+    leaves the model for any finite input.  Non-finite inputs are the
+    caller's to refuse (nNonFinite; granularMuI stops with a FatalError
+    naming the field, the number of cells and the time); evaluate itself
+    never compares a NaN (that would raise SIGFPE under FOAM_SIGFPE) and
+    takes it as pMin or gammaDot = 0.
 
     See granularMuI for the dictionary.
 
@@ -140,6 +146,13 @@ private:
 
         //- Pressure floor [Pa]
         scalar pMin_;
+
+        //- d sqrt(rho_p): I = gammaDot dSqrtRhoP_/sqrt(p_Pa)
+        scalar dSqrtRhoP_;
+
+        //- Largest gammaDot for which gammaDot d sqrt(rho_p/pMin) is
+        //- finite: above it, I is formed with an overflow check
+        scalar gammaDotSafe_;
 
         //- Name of the pressure field
         word pName_;
@@ -289,7 +302,8 @@ public:
             //- sanitised in place (negative or NaN -> 0).  I, mu and pPa are
             //- work (and output) lists of the same size; alphaPtr and LPtr
             //- are filled when set.  Cells at the cap/floor are added to
-            //- nCap, nFloor.
+            //- nCap, nFloor; cells whose pressure was raised to pMin to
+            //- *nPFloorPtr (when set).
             void evaluate
             (
                 const UList<scalar>& p,
@@ -302,8 +316,16 @@ public:
                 UList<scalar>* alphaPtr,
                 UList<scalar>* LPtr,
                 label& nCap,
-                label& nFloor
+                label& nFloor,
+                label* nPFloorPtr = nullptr
             ) const;
+
+            //- Number of entries of a list that are NaN or +-Inf (tested
+            //- with std::isfinite: no comparison, no SIGFPE)
+            static label nNonFinite(const UList<scalar>& values);
+
+            //- The same for the components of a vector list
+            static label nNonFinite(const UList<vector>& values);
 
             //- Well-posedness (Barker et al. 2015) of the unregularised
             //- curve at the inertial numbers I: C = 4 n^2 - 4 n

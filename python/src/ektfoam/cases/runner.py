@@ -16,6 +16,34 @@ class CaseError(RuntimeError):
     """An OpenFOAM application failed; the message carries the end of its log."""
 
 
+#: (text in a failed log, what the user should do): the known causes, said in the user's terms
+LOG_HINTS: tuple[tuple[str, str], ...] = (
+    (
+        "Unknown viscosityModel type granularMuI",
+        'the case does not load the model: add libs ("libektRheology.so"); to system/controlDict '
+        "(and build it with ./Allwmake; . bin/ektfoam-env puts it on LD_LIBRARY_PATH)",
+    ),
+    (
+        "Unknown viscosityModel granularMuI",
+        'the case does not load the model: add libs ("libektRheology.so"); to system/controlDict',
+    ),
+    ("non-finite values (NaN or Inf)", "a field holds NaN or Inf (see the log for the field and time)"),
+)
+
+
+def diagnose(log_text: str) -> str | None:
+    """The first line of the FOAM error in a log, with the hint of a known cause, or None."""
+    for text, hint in LOG_HINTS:
+        if text in log_text:
+            return f"{text}: {hint}"
+    lines = log_text.splitlines()
+    for k, line in enumerate(lines):
+        if "FOAM FATAL" in line:
+            rest = [ln.strip() for ln in lines[k + 1 : k + 6] if ln.strip()]
+            return " ".join(rest[:2]) if rest else None
+    return None
+
+
 def openfoam_available(application: str = "pimpleFoam") -> bool:
     """True when an OpenFOAM environment is active and ``application`` is on PATH."""
     return bool(os.environ.get("WM_PROJECT_DIR")) and shutil.which(application) is not None
@@ -58,6 +86,9 @@ def run_application(
     with open(logfile, "w") as out:
         proc = subprocess.run(cmd, stdout=out, stderr=subprocess.STDOUT, text=True, timeout=timeout)
     if check and proc.returncode != 0:
-        tail = "\n".join(logfile.read_text(errors="replace").splitlines()[-25:])
-        raise CaseError(f"{' '.join(cmd)} failed (exit {proc.returncode}); end of {logfile}:\n{tail}")
+        text = logfile.read_text(errors="replace")
+        tail = "\n".join(text.splitlines()[-25:])
+        why = diagnose(text)
+        head = f"{' '.join(cmd)} failed (exit {proc.returncode})" + (f": {why}" if why else "")
+        raise CaseError(f"{head} (log: {logfile}); end of the log:\n{tail}")
     return proc

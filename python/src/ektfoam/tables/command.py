@@ -27,12 +27,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=1e-8,
         help="max relative error of mu and alpha, in [1e-13, 1e-2] (default 1e-8)",
     )
-    parser.add_argument("--I-min", type=float, default=1e-8, help="lowest tabulated I [-] (default 1e-8)")
-    parser.add_argument("--I-max", type=float, default=10.0, help="highest tabulated I [-] (default 10)")
+    parser.add_argument("--I-min", type=float, default=None, help="lowest tabulated I [-] (default 1e-8)")
+    parser.add_argument("--I-max", type=float, default=None, help="highest tabulated I [-] (default 10)")
     parser.add_argument(
         "--below",
         choices=("asymptote", "clamp"),
-        default="asymptote",
+        default=None,
         help="below I_min: the theory's I^2 approach to (mu_s, nu_s), or hold (default asymptote)",
     )
     parser.add_argument(
@@ -61,9 +61,17 @@ def run(args: argparse.Namespace) -> int:
 
     if args.output is None:
         raise ValueError("--output is required (the table file to write, e.g. constant/ektTable)")
+    if args.output.is_dir():
+        raise ValueError(f"--output {args.output}: is a folder; name the table file, e.g. {args.output / 'ektTable'}")
     if args.csv is not None:
         if args.e_n is not None or args.mu_p is not None:
             raise ValueError("--csv takes the curve from the file: do not give --e-n/--mu-p")
+        ignored = [opt for opt, v in (("--I-min", args.I_min), ("--I-max", args.I_max), ("--below", args.below)) if v is not None]
+        if ignored:
+            raise ValueError(
+                f"--csv takes the I range from the file and holds its end values: {'/'.join(ignored)} "
+                "would be ignored; remove it (or trim the CSV)"
+            )
         I, mu, phi = _read_csv(args.csv)
         table = build_user_table(I, mu, phi, tolerance=args.tolerance, source=str(args.csv))
     else:
@@ -71,7 +79,10 @@ def run(args: argparse.Namespace) -> int:
 
         if args.e_n is None or args.mu_p is None:
             raise ValueError("--e-n and --mu-p are required (or --csv for a user's curve)")
-        table = build_ekt_table(EKT(args.e_n, args.mu_p), args.tolerance, args.I_min, args.I_max, below=args.below)
+        I_min = 1e-8 if args.I_min is None else args.I_min
+        I_max = 10.0 if args.I_max is None else args.I_max
+        below = args.below or "asymptote"
+        table = build_ekt_table(EKT(args.e_n, args.mu_p), args.tolerance, I_min, I_max, below=below)
     write_table(table, args.output)
     err = table.header["certifiedError"]
     print(

@@ -199,6 +199,16 @@ Foam::fileName Foam::muILaws::tableFile::locate(const dictionary& coeffs)
         const fileName caseDir(getEnv("FOAM_CASE"));
         file = (caseDir.empty() ? cwd() : caseDir)/file;
     }
+    if (isDir(file))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Entry 'file' = " << file << " is a directory, not a table"
+            << " file: name the file itself (e.g. "
+            << file/"ektTable" << "), written by: ektfoam table --e-n E"
+            << " --mu-p M --output <file>" << nl
+            << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
     if (!isFile(file))
     {
         FatalIOErrorInFunction(coeffs)

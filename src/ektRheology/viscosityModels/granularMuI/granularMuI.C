@@ -33,6 +33,7 @@ License
 #include "surfaceFields.H"
 #include "fvMesh.H"
 #include "Time.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -77,6 +78,8 @@ void Foam::viscosityModels::granularMuI::readCoeffs
 {
     rheology_.read(viscosityProperties);
     createFields();
+    // interFoam gives the phase's dictionary (transportProperties/<phase>)
+    alphaName_ = "alpha." + viscosityProperties.dictName();
 
     Info<< "granularMuI " << name_ << ":" << nl;
     rheology_.writeInfo(Info);
@@ -169,6 +172,70 @@ Foam::viscosityModels::granularMuI::lookupPressure(bool& kinematic) const
 }
 
 
+void Foam::viscosityModels::granularMuI::checkFinite
+(
+    const volScalarField* pPtr
+) const
+{
+    // Local counts first, then one reduction: every processor stops
+    labelList counts(4, Zero);
+    counts[0] = granularRheology::nNonFinite(U_.primitiveField());
+    forAll(U_.boundaryField(), patchi)
+    {
+        counts[1] +=
+            granularRheology::nNonFinite(U_.boundaryField()[patchi]);
+    }
+    if (pPtr)
+    {
+        counts[2] = granularRheology::nNonFinite(pPtr->primitiveField());
+        forAll(pPtr->boundaryField(), patchi)
+        {
+            counts[3] +=
+                granularRheology::nNonFinite(pPtr->boundaryField()[patchi]);
+        }
+    }
+    Pstream::listCombineGather(counts, plusEqOp<label>());
+    Pstream::listCombineScatter(counts);
+
+    if (counts[0] + counts[1] + counts[2] + counts[3] == 0)
+    {
+        return;
+    }
+
+    const label nCells = returnReduce(U_.mesh().nCells(), sumOp<label>());
+    OStringStream what;
+    const word names[2] =
+        {U_.name(), pPtr ? pPtr->name() : rheology_.pressureName()};
+    bool first = true;
+    for (label f = 0; f < 2; ++f)
+    {
+        const label nc = counts[2*f];
+        const label nb = counts[2*f + 1];
+        if (nc + nb == 0)
+        {
+            continue;
+        }
+        what<< (first ? "" : "; ") << "field '" << names[f] << "': " << nc
+            << " of " << nCells << " cells";
+        if (nb)
+        {
+            what<< " and " << nb << " boundary faces";
+        }
+        first = false;
+    }
+
+    FatalErrorInFunction
+        << "granularMuI " << name_ << ": non-finite values (NaN or Inf) at"
+        << " time " << U_.time().timeName() << " (time index "
+        << U_.time().timeIndex() << "), " << what.str().c_str() << "." << nl
+        << "    In an initial field: fix the field file (time "
+        << U_.time().timeName() << "); during a run the solution has"
+        << " diverged: reduce deltaT / maxCo or check the boundary"
+        << " conditions" << nl
+        << exit(FatalError);
+}
+
+
 Foam::tmp<Foam::volScalarField>
 Foam::viscosityModels::granularMuI::calcNu() const
 {
@@ -176,6 +243,9 @@ Foam::viscosityModels::granularMuI::calcNu() const
 
     bool kinematic = false;
     const volScalarField* pPtr = lookupPressure(kinematic);
+
+    // Before strainRate() and before any comparison in the kernel
+    checkFinite(pPtr);
 
     tmp<volScalarField> tgammaDot(strainRate());
     volScalarField& gammaDot = tgammaDot.ref();
@@ -211,7 +281,8 @@ Foam::viscosityModels::granularMuI::calcNu() const
         UList<scalar>& nuList,
         const label patchi,     // -1: internal field
         label& nCap,
-        label& nFloor
+        label& nFloor,
+        label* nPFloorPtr
     )
     {
         const label n = nuList.size();
@@ -230,7 +301,7 @@ Foam::viscosityModels::granularMuI::calcNu() const
             p, kinematic, gd, nuList, I, mu, pPa,
             wantAlpha ? &alpha : nullptr,
             wantL ? &L : nullptr,
-            nCap, nFloor
+            nCap, nFloor, nPFloorPtr
         );
 
         // Well-posedness of the unregularised curve: only when listed
@@ -279,6 +350,8 @@ Foam::viscosityModels::granularMuI::calcNu() const
     nFloor_ = 0;
     nBelow_ = 0;
     nAbove_ = 0;
+    nGranular_ = 0;
+    nPFloor_ = 0;
 
     // Internal field
     {
@@ -289,15 +362,52 @@ Foam::viscosityModels::granularMuI::calcNu() const
           ? tmp<scalarField>(pPtr->primitiveField())
           : tmp<scalarField>::New(n, rh.pMin())
         );
-        evaluateList
-        (
-            tpInt(),
-            gammaDot.primitiveFieldRef(),
-            nu.primitiveFieldRef(),
-            -1,
-            nCap_,
-            nFloor_
-        );
+
+        // The granular region: alpha.<phase> > 0.5 (interFoam), else all
+        const volScalarField* alphaPtr =
+            mesh.findObject<volScalarField>(alphaName_);
+        if (!alphaPtr)
+        {
+            nGranular_ = n;
+            evaluateList
+            (
+                tpInt(),
+                gammaDot.primitiveFieldRef(),
+                nu.primitiveFieldRef(),
+                -1,
+                nCap_,
+                nFloor_,
+                &nPFloor_
+            );
+        }
+        else
+        {
+            evaluateList
+            (
+                tpInt(),
+                gammaDot.primitiveFieldRef(),
+                nu.primitiveFieldRef(),
+                -1,
+                nCap_,
+                nFloor_,
+                nullptr
+            );
+            const scalarField& a = alphaPtr->primitiveField();
+            const scalarField& pInt = tpInt();
+            // p <= pMin/rho (kinematic): no product that could overflow
+            const scalar pMinField =
+                kinematic ? rh.pMin()/rh.rho() : rh.pMin();
+            forAll(a, i)
+            {
+                // alpha is finite here (a solver field checked by its
+                // own bounding); p was checked by checkFinite
+                if (std::isfinite(a[i]) && a[i] > 0.5)
+                {
+                    ++nGranular_;
+                    nPFloor_ += (pInt[i] > pMinField) ? 0 : 1;
+                }
+            }
+        }
     }
 
     // Boundary values from the boundary values of p and gammaDot (on
@@ -318,7 +428,10 @@ Foam::viscosityModels::granularMuI::calcNu() const
           : tmp<scalarField>::New(n, rh.pMin())
         );
         label nc = 0, nf = 0;
-        evaluateList(tpPatch(), gdBf[patchi], nuBf[patchi], patchi, nc, nf);
+        evaluateList
+        (
+            tpPatch(), gdBf[patchi], nuBf[patchi], patchi, nc, nf, nullptr
+        );
     }
 
     return tnu;
@@ -340,7 +453,28 @@ void Foam::viscosityModels::granularMuI::report()
         Info<< ", " << nBelow << " below I_min, " << nAbove
             << " above I_max";
     }
-    Info<< endl;
+    const label nGranular = returnReduce(nGranular_, sumOp<label>());
+    const label nPFloor = returnReduce(nPFloor_, sumOp<label>());
+    Info<< ", " << nPFloor << " at pMin (p <= pMin";
+    if (nGranular != nCells)
+    {
+        Info<< ", of " << nGranular << " granular cells";
+    }
+    Info<< ")" << endl;
+
+    if (nGranular > 0 && 2*nPFloor > nGranular)
+    {
+        WarningInFunction
+            << "granularMuI " << name_ << ": the pressure '"
+            << rheology_.pressureName() << "' is at or below pMin = "
+            << rheology_.pMin() << " Pa in " << nPFloor << " of "
+            << nGranular << " cells of the granular region at time "
+            << U_.time().timeName() << ": mu(I) sees no confining"
+            << " pressure there (I, and the stress, are those of pMin)."
+            << " Check the pressure field, its reference level"
+            << " (pRefValue) and 'pressure'/'pMin' in "
+            << granularRheology::coeffsName << endl;
+    }
 }
 
 
@@ -361,6 +495,9 @@ Foam::viscosityModels::granularMuI::granularMuI
     nFloor_(0),
     nBelow_(0),
     nAbove_(0),
+    nGranular_(0),
+    nPFloor_(0),
+    alphaName_(),
     reportedTimeIndex_(-1),
     nu_
     (

@@ -236,6 +236,15 @@ class granularMuI
         mutable label nBelow_;
         mutable label nAbove_;
 
+        //- Cells of the granular region and those of them whose pressure
+        //- was raised to pMin (internal field, local to this processor)
+        mutable label nGranular_;
+        mutable label nPFloor_;
+
+        //- The phase fraction that marks the granular region (interFoam:
+        //- alpha.<phase>, cells > 0.5); all cells when no such field
+        word alphaName_;
+
         //- Time index of the last report
         label reportedTimeIndex_;
 
@@ -260,6 +269,12 @@ protected:
         //- none yet) and whether it is kinematic; FatalError for other
         //- dimensions or a field still missing once the time loop runs
         const volScalarField* lookupPressure(bool& kinematic) const;
+
+        //- FatalError naming the field, the number of cells (and boundary
+        //- faces) and the time when U or the pressure holds a NaN or Inf:
+        //- checked before any comparison, so the same with FOAM_SIGFPE on
+        //- (where the first comparison would raise SIGFPE) and off
+        void checkFinite(const volScalarField* pPtr) const;
 
         //- Calculate and return the laminar viscosity (fills the optional
         //- fields and the counts)

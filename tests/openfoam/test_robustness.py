@@ -1,0 +1,229 @@
+"""Robustness, round 2 (issue 15), the C++ half: every class of bad or extreme input found by
+trying about 160 of them, each tested with inputs of its own.
+
+- total functions: I up to the largest double the reader takes (1e299) through EKTdirect, an
+  EKTtable with an unbounded I_max, huge strain rates and pressures: finite, the dilute limit;
+  a grain size that would overflow I is refused at read time;
+- non-finite fields: NaN/Inf in p or U stops a real solver (pimpleFoam) with a FatalError naming
+  the field, the cells and the time, the same with FOAM_SIGFPE on and off (before the fix: SIGFPE
+  with trapping, silent pMin / gammaDot = 0 without);
+- silent acceptances: floored pressure counted in the write-time line (and a warning when most
+  of the granular region is floored); bulk density above the grain density refused;
+- messages in the user's terms: a table path that is a folder, a bare-word writeFields, a
+  number the reader turned into 0.
+"""
+from __future__ import annotations
+
+import re
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent / "cases"))
+import granular_helpers as gh  # noqa: E402
+
+from ektfoam.model import EKT  # noqa: E402
+
+MU_INF = EKT(0.7, 0.5).mu_inf
+
+
+def _values(proc) -> np.ndarray:
+    _, _, rows = gh.parse_ekteval(proc.stdout)
+    return rows
+
+
+def _refused(case: Path, fragments: list[str], *args: str) -> str:
+    proc = gh.ekteval(case, *(args or ("-I", "(0.1)")), check=False)
+    msg = proc.stdout + proc.stderr
+    assert proc.returncode != 0, msg[-2000:]
+    assert "FOAM FATAL" in msg and "#0 " not in msg, msg[-3000:]   # an error, not a stack trace
+    for fragment in fragments:
+        assert fragment in msg, f"{fragment!r} not in:\n{msg[-3000:]}"
+    assert not [ln for ln in proc.stdout.splitlines() if ln and not ln.startswith("#")], "partial output"
+    return msg
+
+
+# --- 1. total functions ------------------------------------------------------------------------
+
+HUGE_I = [1e154, 1e160, 1e166, 1e200, 1e250, 1e299]   # 1e166: SIGFPE in the dilute branch before
+
+
+@pytest.mark.parametrize("law,extra", [
+    ("EKTdirect", ""),
+    ("EKTtable", ""),                    # I above I_max: the table's end values
+    ("EKTtable", "I_max 1e100;"),        # unbounded I_max: the build crossed 1e165 and crashed
+    ("EKTtable", "I_max 1e200;"),
+    ("EKTtable", "I_max 1e299;"),
+])
+def test_huge_inertial_number_is_the_dilute_limit(openfoam, tmp_path, law, extra):
+    case = gh.eval_case(tmp_path / "c", gh.Model(law=law, write_fields=(), extra=extra))
+    rows = _values(gh.ekteval(case, "-I", gh.fmt_list(HUGE_I)))
+    assert rows.shape[0] == len(HUGE_I) and np.all(np.isfinite(rows))
+    mu, alpha = rows[:, 1], rows[:, 2]
+    assert np.all(mu == pytest.approx(MU_INF, rel=1e-12))
+    assert np.all(alpha >= 0) and np.all(np.diff(alpha) <= 1e-12 * alpha[:-1])  # the table: to its tolerance
+    if law == "EKTdirect":
+        # nu -> (R/(2(1+e_n)))^1/2 / I: alpha I is constant in the dilute limit
+        assert np.all(alpha * rows[:, 0] == pytest.approx(alpha[0] * rows[0, 0], rel=1e-9))
+
+
+@pytest.mark.parametrize("law", ["EKTdirect", "EKTtable", "JopForterrePouliquen"])
+def test_huge_strain_rate_and_pressure_stay_finite(openfoam, tmp_path, law):
+    """gammaDot d sqrt(rho_p/p) and rho p beyond the largest double: held there, no SIGFPE."""
+    jop = (0.38, 0.64, 0.279) if law == "JopForterrePouliquen" else None
+    case = gh.eval_case(tmp_path / "c", gh.Model(law=law, jop=jop, write_fields=()))
+    states = [(1.0, 1e299), (1e-3, 1e299), (-1e299, 1e299), (1e299, 1e299), (1e299, 1.0), (1e299, 0.0)]
+    rows = _values(gh.ekteval(case, "-state", "(" + " ".join(f"({p!r} {g!r})" for p, g in states) + ")"))
+    assert rows.shape[0] == len(states) and np.all(np.isfinite(rows)), rows
+    assert np.all(rows[:, -1] > 0)
+
+
+@pytest.mark.parametrize("entries,fragments", [
+    (dict(d=1e28), ["'d' = 1e+28", "d sqrt(rho_p/pMin)", "legal d sqrt(rho_p/pMin) < 1e30"]),
+    (dict(d=1e20, pMin=1e-280), ["'pMin' = 1e-280", "legal d sqrt(rho_p/pMin) < 1e30"]),
+    (dict(d=1e150, rho_p=1e290, rho=1.0), ["'rho_p' = 1e+290", "too large to form I"]),
+])
+def test_grain_scale_that_overflows_I_is_refused(openfoam, tmp_path, entries, fragments):
+    case = gh.eval_case(tmp_path / "c", gh.Model(write_fields=(), **entries))
+    _refused(case, fragments)
+
+
+# --- 2. non-finite fields in a real solver -------------------------------------------------------
+
+def _write_binary_internal(path: Path, values: np.ndarray) -> None:
+    """Rewrite a field file's internalField in binary (ascii cannot hold NaN: the reader refuses)."""
+    text = path.read_text()
+    a = np.ascontiguousarray(values, dtype="<f8")
+    kind = "scalar" if a.ndim == 1 else "vector"
+    head, rest = text.split("internalField", 1)
+    tail = rest.split(";", 1)[1]
+    head = re.sub(r"format\s+ascii;", "format      binary;", head)
+    data = f"internalField   nonuniform List<{kind}> {a.shape[0]}\n(".encode() + a.tobytes() + b")\n;"
+    path.write_bytes(head.encode() + data + tail.encode())
+
+
+N_CELLS = 100   # the cavity template
+
+
+def _bad_p(kind: str) -> np.ndarray:
+    p = np.ones(N_CELLS)
+    if kind == "one NaN":
+        p[7] = np.nan
+    elif kind == "Inf":
+        p[[3, 50]] = np.inf
+    return p
+
+
+NONFINITE = [
+    # (id, field, values, fragments)
+    ("p one NaN", "p", _bad_p("one NaN"), ["field 'p': 1 of 100 cells"]),
+    ("p +Inf in 2 cells", "p", _bad_p("Inf"), ["field 'p': 2 of 100 cells"]),
+    ("U NaN in 3 cells", "U", np.where(np.arange(N_CELLS)[:, None] % 40 == 1, np.nan, 0.0) * np.ones((1, 3)),
+     ["field 'U': 3 of 100 cells"]),
+    ("U NaN everywhere", "U", np.full((N_CELLS, 3), np.nan), ["field 'U': 100 of 100 cells"]),
+    # (+-Inf in U is not here: OpenFOAM's own flux phi = U_f . S_f forms Inf * 0 before the model
+    # is built, which traps in the solver under FOAM_SIGFPE; docs/extremes.md says so)
+]
+
+
+@pytest.mark.parametrize("trap", ["true", "false"], ids=["FOAM_SIGFPE on", "FOAM_SIGFPE off"])
+@pytest.mark.parametrize("name,field,values,fragments", NONFINITE, ids=[c[0] for c in NONFINITE])
+def test_nonfinite_field_stops_the_solver(openfoam, tmp_path, monkeypatch, trap, name, field, values, fragments):
+    monkeypatch.setenv("FOAM_SIGFPE", trap)
+    case = gh.make_case(tmp_path / "case", "cavity", gh.Model(), "pimpleFoam")
+    _write_binary_internal(case / "0" / field, values)
+    proc = gh.run(["pimpleFoam"], case, check=False, timeout=120)
+    msg = proc.stdout + proc.stderr
+    assert ("trapFpe: Floating point exception trapping enabled" in msg) == (trap == "true")
+    assert proc.returncode == 1, msg[-3000:]                     # FatalError, not a signal
+    assert "sigFpe" not in msg and "#0 " not in msg, msg[-3000:]
+    for fragment in ["FOAM FATAL ERROR", "non-finite values (NaN or Inf) at time 0", *fragments]:
+        assert fragment in msg, f"{fragment!r} not in:\n{msg[-3000:]}"
+    assert not [p for p in case.iterdir() if p.name != "0" and p.name.replace(".", "").isdigit()]
+
+
+# --- 3. silent acceptances -----------------------------------------------------------------------
+
+@pytest.mark.parametrize("p_value,floored", [("1", False), ("100", False), ("-1", True), ("-50", True)])
+def test_floored_pressure_is_counted_and_warned(openfoam, tmp_path, p_value, floored):
+    """Write-time line: 'N at pMin'; a warning naming the pressure when most cells are floored."""
+    case = gh.make_case(tmp_path / "case", "cavity", gh.Model(), "pimpleFoam")
+    pfile = case / "0" / "p"
+    pfile.write_text(pfile.read_text().replace("internalField   uniform 1;", f"internalField   uniform {p_value};"))
+    control = case / "system" / "controlDict"
+    gh.set_entry(control, "endTime", "0.002")
+    gh.set_entry(control, "writeInterval", "1")
+    gh.set_entry(control, "writeControl", "timeStep")
+    # p is relative in the closed cavity: its level is pRefValue, put it where the test wants it
+    solution = case / "system" / "fvSolution"
+    solution.write_text(solution.read_text().replace("pRefValue       1;", f"pRefValue       {p_value};"))
+    gh.run(["pimpleFoam"], case, timeout=120)
+    log = (case / "log.pimpleFoam").read_text()
+    lines = [ln for ln in log.splitlines() if re.match(r"granularMuI nu: \d+ cells, ", ln)]
+    assert lines, log[-2000:]
+    counts = [int(m.group(1)) for m in (re.search(r", (\d+) at pMin \(p <= pMin\)", ln) for ln in lines) if m]
+    assert len(counts) == len(lines), lines
+    warned = "is at or below pMin" in log
+    if floored:
+        assert counts[0] > N_CELLS // 2 and warned, lines
+        assert "pressure 'p'" in log and "of 100 cells of the granular region" in log
+    else:
+        assert counts[0] < N_CELLS // 2 and not warned, lines
+
+
+@pytest.mark.parametrize("model,template,fragments", [
+    (dict(rho=2600.0), "cavity", ["'rho' = 2600", "'rho_p' = 2500", "rho/rho_p = 1.04 > 1", "rho <= rho_p"]),
+    (dict(rho=1e6), "cavity", ["'rho' = 1000000", "solid fraction"]),
+    (dict(rho_p=1000.0), "cavity", ["'rho' = 1500", "'rho_p' = 1000", "rho/rho_p = 1.5"]),
+    (dict(rho=None, rho_p=1200.0), "column", ["'rho' = 1500", "'rho_p' = 1200"]),   # the phase's rho
+])
+def test_bulk_density_above_grain_density_is_refused(openfoam, tmp_path, model, template, fragments):
+    case = gh.eval_case(tmp_path / "c", gh.Model(write_fields=(), **model), template=template)
+    _refused(case, ["Bulk density", *fragments])
+
+
+def test_bulk_density_equal_to_grain_density_is_legal(openfoam, tmp_path):
+    case = gh.eval_case(tmp_path / "c", gh.Model(write_fields=(), rho=2500.0))
+    assert np.all(np.isfinite(_values(gh.ekteval(case, "-I", "(0.1)"))))
+
+
+# --- 5. messages in the user's terms ---------------------------------------------------------------
+
+@pytest.mark.parametrize("typed", ["I", "mu", "3"])
+def test_bare_word_writefields_gets_the_list_form(openfoam, tmp_path, typed):
+    case = gh.eval_case(tmp_path / "c", gh.Model(write_fields=(), extra=f"writeFields {typed};"))
+    _refused(case, [f"'writeFields' is '{typed}', not a list", f"writeFields ({typed});", "Valid fields"])
+
+
+@pytest.mark.parametrize("where", ["<constant>", "<system>", "."])
+def test_table_path_that_is_a_folder(openfoam, tmp_path, where):
+    case = gh.eval_case(tmp_path / "c", gh.Model(law="tableFile", write_fields=(),
+                                                 extra=f'file "{where}";'))
+    msg = _refused(case, ["is a directory, not a table file", "ektfoam table"])
+    assert "no such table file" not in msg
+
+
+@pytest.mark.parametrize("entries,key", [
+    (dict(d=1e-320), "'d'"), (dict(pMin=1e-310), "'pMin'"), (dict(rho_p=1e-305), "'rho_p'"),
+])
+def test_number_read_as_zero_is_explained(openfoam, tmp_path, entries, key):
+    case = gh.eval_case(tmp_path / "c", gh.Model(write_fields=(), **entries))
+    _refused(case, [key, "is out of range", "OpenFOAM reads a number of magnitude below about 1e-300 as 0"])
+
+
+def test_unloaded_library_is_named(openfoam, tmp_path):
+    """OpenFOAM's own 'Unknown viscosityModel type granularMuI': the runner adds the libs hint."""
+    from ektfoam.cases.runner import CaseError, run_application
+
+    case = gh.make_case(tmp_path / "case", "cavity", gh.Model(), "pimpleFoam")
+    control = case / "system" / "controlDict"
+    control.write_text(re.sub(r"libs\s*\([^)]*\);", "", control.read_text()))
+    with pytest.raises(CaseError) as err:
+        run_application("pimpleFoam", case, timeout=120)
+    first = str(err.value).splitlines()[0]
+    assert "Unknown viscosityModel type granularMuI" in first
+    assert 'libs ("libektRheology.so");' in first and "system/controlDict" in first
+    shutil.rmtree(case)

@@ -227,3 +227,38 @@ def test_unloaded_library_is_named(openfoam, tmp_path):
     assert "Unknown viscosityModel type granularMuI" in first
     assert 'libs ("libektRheology.so");' in first and "system/controlDict" in first
     shutil.rmtree(case)
+
+
+# --- 4. corrupted field files: `ektfoam advise` names the file and the time, leaves nothing -----
+
+@pytest.fixture(scope="module")
+def finished_cavity(tmp_path_factory, openfoam) -> Path:
+    case = gh.make_case(tmp_path_factory.mktemp("finished") / "cavity", "cavity", gh.Model(), "pimpleFoam")
+    control = case / "system" / "controlDict"
+    gh.set_entry(control, "endTime", "0.0002")
+    gh.run(["pimpleFoam"], case, timeout=120)
+    return case
+
+
+@pytest.mark.parametrize("damage", ["garbage", "truncated", "wrong size"])
+def test_corrupted_field_names_file_and_time(tmp_path, finished_cavity, damage):
+    import subprocess
+
+    case = tmp_path / "case"
+    shutil.copytree(finished_cavity, case)
+    latest = gh.times(case)[-1]
+    field = case / latest / "p"
+    text = field.read_text()
+    if damage == "garbage":
+        field.write_text("FoamFile { format ascii; class volScalarField; }\ninternalField {{{ (\n")
+    elif damage == "truncated":
+        field.write_text(text[: len(text) // 2])
+    else:
+        head, rest = text.split("internalField", 1)
+        field.write_text(head + "internalField nonuniform List<scalar> 3 (1 2 3);" + rest.split(";", 1)[1])
+    r = subprocess.run([sys.executable, "-m", "ektfoam.cli", "advise", str(case), "--json",
+                        str(tmp_path / "report" / "r.json")], capture_output=True, text=True, timeout=300)
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+    assert r.returncode == 2 and len(lines) == 1 and "Traceback" not in r.stderr, r.stderr[-2000:]
+    assert f"{latest}/p" in lines[0] and f"at time {latest}" in lines[0], lines[0]
+    assert not (tmp_path / "report").exists()

@@ -96,6 +96,11 @@ def main(argv: list[str] | None = None) -> int:
     if args.command is None:
         parser.print_help()
         return 2
+    try:
+        _check_outputs(args)
+    except CommandError as exc:
+        print(f"ektfoam {args.command}: error: {exc}", file=sys.stderr)
+        return 2
     created = _new_outputs(args)
     try:
         return int(importlib.import_module(args._module).run(args) or 0)
@@ -108,6 +113,34 @@ def main(argv: list[str] | None = None) -> int:
         code, text = _one_line(exc)
         print(f"ektfoam {args.command}: error: {text}", file=sys.stderr)
         return code
+
+
+#: (command, argument) pairs whose output is a file; every other output argument is a folder
+FILE_OUTPUTS: frozenset[tuple[str, str]] = frozenset({("table", "output"), ("advise", "json")})
+
+
+def _check_outputs(args: argparse.Namespace) -> None:
+    """Refuse, before any work, an output that is of the wrong kind or cannot be created."""
+    for name in OUTPUT_OPTIONS:
+        value = getattr(args, name, None)
+        if not isinstance(value, (str, os.PathLike)):
+            continue
+        path = Path(value)
+        option = "--" + name.replace("_", "-")
+        is_file = (args.command, name) in FILE_OUTPUTS
+        if is_file and path.is_dir():
+            raise CommandError(f"{option} {path}: is a folder; name the file to write inside it")
+        if not is_file and path.exists() and not path.is_dir():
+            raise CommandError(f"{option} {path}: exists and is not a folder")
+        if path.exists() and not os.access(path, os.W_OK):
+            raise CommandError(f"{option} {path}: not writable")
+        parent = path.absolute().parent
+        while not parent.exists():
+            parent = parent.parent
+        if not parent.is_dir():
+            raise CommandError(f"{option} {path}: {parent} is a file, not a folder")
+        if not path.exists() and not os.access(parent, os.W_OK | os.X_OK):
+            raise CommandError(f"{option} {path}: cannot create it ({parent} is not writable)")
 
 
 def _new_outputs(args: argparse.Namespace) -> list[Path]:

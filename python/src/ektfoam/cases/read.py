@@ -9,6 +9,7 @@ or fewer vectors as empty), patch face centres from fluidfoam, solver logs from 
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -17,6 +18,7 @@ from typing import Any
 import numpy as np
 
 __all__ = [
+    "FieldReadError",
     "LogSummary",
     "dictionary",
     "latest_time",
@@ -55,7 +57,11 @@ def dictionary(path: str | os.PathLike[str]) -> dict[str, Any]:
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such dictionary")
     # OpenFOAM dictionaries are typed at run time: entries are checked where they are used
-    out: dict[str, Any] = {str(k): v for k, v in FoamFile(path).as_dict().items()}
+    _check_balanced(path, "dictionary")
+    try:
+        out: dict[str, Any] = {str(k): v for k, v in FoamFile(path).as_dict().items()}
+    except Exception as exc:  # a parse error of foamlib: the file's fault, said with its name
+        raise _unreadable(path, "dictionary", exc) from None
     out.pop("FoamFile", None)
     return out
 
@@ -70,13 +76,37 @@ def latest_time(case: str | os.PathLike[str]) -> str:
     return times[-1].name
 
 
+class FieldReadError(ValueError):
+    """A field or dictionary file that exists but cannot be read: names the file (and time)."""
+
+
+def _unreadable(path: Path, what: str, exc: Exception) -> FieldReadError:
+    first = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+    return FieldReadError(f"{path}: cannot read {what} (corrupted or truncated file?): {first}")
+
+
+def _check_balanced(path: Path, what: str) -> None:
+    """Refuse an ascii file whose brackets do not close (a truncated write): foamlib's parser
+    backtracks for minutes on one (seen with a 100-cell field cut in half)."""
+    raw = path.read_bytes()
+    if raw[:2] == b"\x1f\x8b" or re.search(rb"format\s+binary\s*;", raw[:2000]):
+        return
+    text = re.sub(r"//[^\n]*|/\*.*?\*/", "", raw.decode("latin-1"), flags=re.S)
+    if text.count("(") != text.count(")") or text.count("{") != text.count("}"):
+        raise FieldReadError(f"{path}: cannot read {what}: unbalanced brackets (truncated or corrupted file?)")
+
+
 def _internal(case: str | os.PathLike[str], time: str, name: str) -> np.ndarray:
     from foamlib import FoamFieldFile
 
     path = Path(case) / time / name
     if not path.is_file():
         raise FileNotFoundError(f"{path}: field {name!r} not written at time {time}")
-    return np.asarray(FoamFieldFile(path).internal_field, float)
+    _check_balanced(path, f"field {name!r} at time {time}")
+    try:
+        return np.asarray(FoamFieldFile(path).internal_field, float)
+    except Exception as exc:  # foamlib's parser, numpy's conversion: any failure is the file's
+        raise _unreadable(path, f"field {name!r} at time {time}", exc) from None
 
 
 def cell_centres(case: str | os.PathLike[str], time: str) -> np.ndarray:
@@ -94,14 +124,27 @@ def scalar_field(case: str | os.PathLike[str], time: str, name: str, ncells: int
     v = np.atleast_1d(_internal(case, time, name))
     if ncells is not None and v.size == 1:
         v = np.full(ncells, v[0])
+    _check_size(case, time, name, v.shape[-1], ncells)
     return v
+
+
+def _check_size(case: str | os.PathLike[str], time: str, name: str, n: int, ncells: int | None) -> None:
+    if ncells is not None and n != ncells:
+        raise FieldReadError(
+            f"{Path(case) / time / name}: field {name!r} at time {time} has {n} values for {ncells} cells "
+            "(truncated or from another mesh)"
+        )
 
 
 def vector_field(case: str | os.PathLike[str], time: str, name: str, ncells: int | None = None) -> np.ndarray:
     """Cell values of a volVectorField, shape (3, ncells) (a uniform field is broadcast)."""
-    v = _internal(case, time, name).reshape(-1, 3).T.copy()
+    raw = _internal(case, time, name)
+    if raw.size % 3:
+        raise FieldReadError(f"{Path(case) / time / name}: field {name!r} at time {time} is not a vector field")
+    v = raw.reshape(-1, 3).T.copy()
     if ncells is not None and v.shape[1] == 1:
         v = np.repeat(v, ncells, axis=1)
+    _check_size(case, time, name, v.shape[1], ncells)
     return v
 
 
@@ -109,7 +152,10 @@ def tensor_field(case: str | os.PathLike[str], time: str, name: str) -> np.ndarr
     """Cell values of a volTensorField (fluidfoam), shape (9, ncells) or (9, 1) for a uniform one."""
     import fluidfoam
 
-    return np.asarray(fluidfoam.readtensor(str(case), time, name, verbose=False), float).reshape(9, -1)
+    try:
+        return np.asarray(fluidfoam.readtensor(str(case), time, name, verbose=False), float).reshape(9, -1)
+    except Exception as exc:  # fluidfoam's reader on a corrupted file
+        raise _unreadable(Path(case) / time / name, f"field {name!r} at time {time}", exc) from None
 
 
 def patch_value(case: str | os.PathLike[str], time: str, name: str, patch: str) -> np.ndarray:
@@ -122,8 +168,11 @@ def patch_value(case: str | os.PathLike[str], time: str, name: str, patch: str) 
     path = Path(case) / time / name
     if not path.is_file():
         raise FileNotFoundError(f"{path}: field {name!r} not written at time {time}")
-    f = FoamFieldFile(path)
-    bf: Any = f.boundary_field  # patch sub-dictionaries, typed at run time
+    _check_balanced(path, f"field {name!r} at time {time}")
+    try:
+        bf: Any = FoamFieldFile(path).boundary_field  # patch sub-dictionaries, typed at run time
+    except Exception as exc:
+        raise _unreadable(path, f"field {name!r} at time {time}", exc) from None
     if patch not in bf:
         raise KeyError(f"{path}: no patch {patch!r} in boundaryField (has {sorted(bf)})")
     entry = bf[patch]

@@ -220,6 +220,8 @@ def run(args: argparse.Namespace) -> int:
         raise CommandError(f"{args.case}: not a columnCollapse case (no constant/columnParameters)")
     if any(not (a > 0 and math.isfinite(a)) for a in args.aspect):
         raise CommandError(f"--aspect {args.aspect}: aspect ratios must be > 0")
+    if args.jobs < 1:
+        raise CommandError(f"--jobs {args.jobs}: need at least 1 Allrun at a time")
     if args.cells is not None and args.cells < 2:
         raise CommandError(f"--cells {args.cells}: need at least 2 cells across the column")
     runs = sweep(args.case, args.output, list(args.aspect), args.cells, args.jobs)

@@ -1156,6 +1156,12 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run the matrix, print the table, rewrite it in docs/extremes.md, write the figure."""
+    names = [s.name for s in matrix()]
+    unknown = [n for n in (args.only or []) if n not in names]
+    if unknown:
+        raise ValueError(f"--only {' '.join(map(repr, unknown))}: no such run; the runs are {names}")
+    if args.only == []:
+        raise ValueError("--only without names would run nothing: give run names or drop --only")
     specs = [s for s in matrix() if args.only is None or s.name in args.only]
     runs = []
     for s in specs:

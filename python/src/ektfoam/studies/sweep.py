@@ -133,6 +133,8 @@ def prepare_point(
     """
     if cap_ratio is None:
         cap_ratio = 50.0 if initial == "rest" else 0.0
+    if not (cap_ratio >= 0 and math.isfinite(cap_ratio)):
+        raise ValueError(f"--cap-ratio {cap_ratio}: must be >= 0 (0 keeps the case's nuMax)")
     point = SweepPoint(I_target=float(I_target), case=str(dst))
     clone.clone_case(template, dst, overwrite=True)
     run_application("blockMesh", dst)
@@ -268,6 +270,8 @@ def sweep(
         raise ValueError(f"--output {output} must lie outside the case {case}")
     if jobs < 1:
         raise ValueError(f"-j {jobs}: need at least 1 job")
+    if cap_ratio is not None and not (cap_ratio >= 0 and math.isfinite(cap_ratio)):
+        raise ValueError(f"--cap-ratio {cap_ratio}: must be >= 0 (0 keeps the case's nuMax)")
     output.mkdir(parents=True, exist_ok=True)
     targets = target_inertial_numbers(speeds, I_min, I_max)
     t0 = time.perf_counter()

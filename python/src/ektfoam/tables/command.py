@@ -66,7 +66,11 @@ def run(args: argparse.Namespace) -> int:
     if args.csv is not None:
         if args.e_n is not None or args.mu_p is not None:
             raise ValueError("--csv takes the curve from the file: do not give --e-n/--mu-p")
-        ignored = [opt for opt, v in (("--I-min", args.I_min), ("--I-max", args.I_max), ("--below", args.below)) if v is not None]
+        ignored = [
+            opt
+            for opt, v in (("--I-min", args.I_min), ("--I-max", args.I_max), ("--below", args.below))
+            if v is not None
+        ]
         if ignored:
             raise ValueError(
                 f"--csv takes the I range from the file and holds its end values: {'/'.join(ignored)} "

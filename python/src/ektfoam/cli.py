@@ -11,9 +11,15 @@ from __future__ import annotations
 import argparse
 import importlib
 import importlib.util
+import os
+import shutil
 import sys
+from pathlib import Path
 
 from .errors import CommandError
+
+#: argument names that are outputs of a sub-command: what a failed run created there is removed
+OUTPUT_OPTIONS: tuple[str, ...] = ("output", "work", "json", "docs")
 
 #: sub-command -> (module, one-line help)
 COMMANDS: dict[str, tuple[str, str]] = {
@@ -91,10 +97,94 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
-        return int(importlib.import_module(args._module).run(args) or 0)
-    except (CommandError, ValueError, FileNotFoundError) as exc:
+        _check_outputs(args)
+    except CommandError as exc:
         print(f"ektfoam {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    created = _new_outputs(args)
+    try:
+        return int(importlib.import_module(args._module).run(args) or 0)
+    except BaseException as exc:  # every failure: one line, no traceback, no partial output
+        _remove(created)
+        if isinstance(exc, SystemExit):
+            raise
+        if os.environ.get("EKTFOAM_DEBUG"):
+            raise
+        code, text = _one_line(exc)
+        print(f"ektfoam {args.command}: error: {text}", file=sys.stderr)
+        return code
+
+
+#: (command, argument) pairs whose output is a file; every other output argument is a folder
+FILE_OUTPUTS: frozenset[tuple[str, str]] = frozenset({("table", "output"), ("advise", "json")})
+
+
+def _check_outputs(args: argparse.Namespace) -> None:
+    """Refuse, before any work, an output that is of the wrong kind or cannot be created."""
+    for name in OUTPUT_OPTIONS:
+        value = getattr(args, name, None)
+        if not isinstance(value, (str, os.PathLike)):
+            continue
+        path = Path(value)
+        option = "--" + name.replace("_", "-")
+        is_file = (args.command, name) in FILE_OUTPUTS
+        if is_file and path.is_dir():
+            raise CommandError(f"{option} {path}: is a folder; name the file to write inside it")
+        if not is_file and path.exists() and not path.is_dir():
+            raise CommandError(f"{option} {path}: exists and is not a folder")
+        if path.exists() and not os.access(path, os.W_OK):
+            raise CommandError(f"{option} {path}: not writable")
+        parent = path.absolute().parent
+        while not parent.exists():
+            parent = parent.parent
+        if not parent.is_dir():
+            raise CommandError(f"{option} {path}: {parent} is a file, not a folder")
+        if not path.exists() and not os.access(parent, os.W_OK | os.X_OK):
+            raise CommandError(f"{option} {path}: cannot create it ({parent} is not writable)")
+
+
+def _new_outputs(args: argparse.Namespace) -> list[Path]:
+    """The outermost not-yet-existing folder or file of each output argument (to remove on failure)."""
+    found = []
+    for name in OUTPUT_OPTIONS:
+        value = getattr(args, name, None)
+        if not isinstance(value, (str, os.PathLike)):
+            continue
+        path = Path(value).absolute()
+        if path.exists():
+            continue
+        top = path
+        while not top.parent.exists() and top.parent != top:
+            top = top.parent
+        found.append(top)
+    return found
+
+
+def _remove(paths: list[Path]) -> None:
+    for path in paths:
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path, ignore_errors=True)
+        elif path.exists() or path.is_symlink():
+            path.unlink()
+
+
+def _one_line(exc: BaseException) -> tuple[int, str]:
+    """(exit code, one-line message): 2 for bad input, 1 for a failed run or an internal error."""
+    from .cases.runner import CaseError
+
+    if isinstance(exc, KeyboardInterrupt):
+        return 1, "interrupted"
+    if isinstance(exc, OSError) and exc.filename is not None:
+        where = f"'{exc.filename}'" + (f" -> '{exc.filename2}'" if exc.filename2 else "")
+        return 2, f"{where}: {exc.strerror or exc}"
+    first = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+    if isinstance(exc, (CommandError, ValueError, OSError)):
+        return 2, first
+    if isinstance(exc, CaseError):
+        return 1, first
+    if isinstance(exc, ImportError):
+        return 1, f"{first} (install the missing package; see README)"
+    return 1, f"internal error ({type(exc).__name__}: {first}); rerun with EKTFOAM_DEBUG=1 for the traceback"
 
 
 if __name__ == "__main__":

@@ -181,6 +181,12 @@ Usage
         alphaSmall | alphaWeighted: smallest alpha divided by [-] | 0 < alphaSmall <= 1 | 0.01
         alphaField | alphaWeighted: the granular phase fraction field | a volScalarField | alpha.<phase> (the enclosing dictionary's name)
         writeFields | optional output fields | list of I mu alpha L pressure illPosed wellPosednessC | ()
+        Theta | granularEKT (in granularEKTCoeffs): granular temperature field [m2/s2], read from 0/<Theta> | a volScalarField [0 2 -2 0 0 0 0] | Theta
+        ThetaMin | granularEKT (in granularEKTCoeffs): floor of Theta [m2/s2] | > 0 | 1e-10
+        nuEffMax | granularEKT (in granularEKTCoeffs): cap of nu_eff [m2/s] | > 0 | 1e4
+        nThetaIter | granularEKT (in granularEKTCoeffs): Theta solves per correct() | integer 1 ... 100 | 1
+        conduction | granularEKT (in granularEKTCoeffs): the conduction term of the Theta equation | on, off | on
+        ddtTheta | granularEKT (in granularEKTCoeffs): the transient and convection terms (off: quasi-steady Theta) | on, off | on
     \endtable
     Dimensional quantities accept plain SI numbers or dimensioned entries
     ("d [0 1 0 0 0 0 0] 1e-3"); other dimensions are an error.  The
@@ -236,7 +242,9 @@ class granularMuI
 :
     public viscosityModel
 {
-    // Private data
+protected:
+
+    // Protected data (granularEKT, the non-local model, reuses them)
 
         //- Coefficients, law and regularisation
         granularRheology rheology_;
@@ -250,13 +258,18 @@ class granularMuI
         mutable label nBelow_;
         mutable label nAbove_;
 
+        //- Cells of the granular region and those of them whose pressure
+        //- was raised to pMin (internal field, local to this processor)
+        mutable label nGranular_;
+        mutable label nPFloor_;
+
+        //- The phase fraction that marks the granular region (interFoam:
+        //- alpha.<phase>, cells > 0.5); all cells when no such field
+        word alphaName_;
+
         //- Time index of the last report
         label reportedTimeIndex_;
 
-
-protected:
-
-    // Protected Data
 
         //- The viscosity
         volScalarField nu_;
@@ -278,6 +291,12 @@ protected:
         //- The granular phase fraction with interface alphaWeighted
         //- (FatalError when it does not exist), else nullptr
         const volScalarField* lookupPhaseAlpha() const;
+
+        //- FatalError naming the field, the number of cells (and boundary
+        //- faces) and the time when U or the pressure holds a NaN or Inf:
+        //- checked before any comparison, so the same with FOAM_SIGFPE on
+        //- (where the first comparison would raise SIGFPE) and off
+        void checkFinite(const volScalarField* pPtr) const;
 
         //- Calculate and return the laminar viscosity (fills the optional
         //- fields and the counts)

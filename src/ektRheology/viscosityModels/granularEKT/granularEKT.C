@@ -235,6 +235,8 @@ Foam::viscosityModels::granularEKT::reducedPressure() const
 {
     bool kinematic = false;
     const volScalarField* pPtr = lookupPressure(kinematic);
+    // NaN/Inf in U or p: FatalError before max() compares a NaN (SIGFPE)
+    checkFinite(pPtr);
     const scalar rho = rheology_.rho();
     const scalar rhoP = rheology_.rho_p();
     const scalar pMin = rheology_.pMin();

@@ -225,7 +225,7 @@ void Foam::viscosityModels::granularMuI::checkFinite
     }
 
     FatalErrorInFunction
-        << "granularMuI " << name_ << ": non-finite values (NaN or Inf) at"
+        << type() << " " << name_ << ": non-finite values (NaN or Inf) at"
         << " time " << U_.time().timeName() << " (time index "
         << U_.time().timeIndex() << "), " << what.str().c_str() << "." << nl
         << "    In an initial field: fix the field file (time "

@@ -55,8 +55,8 @@ def test_certified_error_holds_at_random_points(model, table8):
 
 
 def test_fewest_nodes(model, table8):
-    """One interval fewer in any segment misses the tolerance."""
-    from ektfoam.tables.build import Exact, _segment, segment_errors
+    """One interval fewer in any segment misses the acceptance level (the tolerance less the headroom)."""
+    from ektfoam.tables.build import CERTIFICATE_HEADROOM, Exact, _segment, segment_errors
 
     exact = Exact(model.mu, model.dmu_dlnI, model.volume_fraction, model.dalpha_dlnI)
     for seg in table8.segments:
@@ -64,7 +64,7 @@ def test_fewest_nodes(model, table8):
             continue
         fewer = _segment(exact, seg.s0, seg.s1, seg.n - 1)
         e_mu, e_al, _ = segment_errors(fewer, exact)
-        assert max(e_mu, e_al) > 1e-8
+        assert max(e_mu, e_al) > CERTIFICATE_HEADROOM * 1e-8
 
 
 def test_segments_split_at_theory_kinks(model):

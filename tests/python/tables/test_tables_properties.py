@@ -56,3 +56,13 @@ def test_regression_mu_not_above_mu_inf_at_the_freezing_point():
     I = m.I_freeze * (1 + np.linspace(-1e-12, 1e-12, 201))
     assert np.all(np.asarray(m.mu(I)) <= m.mu_inf)
     build_ekt_table(m, 1e-6)  # used to raise TableError (mu decreases between nodes 0 and 1)
+
+
+def test_regression_certificate_holds_between_check_points():
+    """e_n 0.21875, mu_p 0 at 1e-5 (found by hypothesis): accepted at exactly tol on the check
+    grid, the table reached 1.0036 tol between its points; the builder keeps 10 % headroom."""
+    m = EKT(0.21875, 0.0)
+    t = build_ekt_table(m, 1e-5, 1e-6, 2.0)
+    I = np.geomspace(1e-6, 2.0, 200_001)
+    assert np.max(np.abs(t.mu(I) / m.mu(I) - 1)) <= 1e-5
+    assert np.max(np.abs(t.volume_fraction(I) / m.volume_fraction(I) - 1)) <= 1e-5

@@ -72,13 +72,19 @@ def segment_errors(seg: Segment, exact: Exact, has_alpha: bool = True) -> tuple[
     return e_mu, e_al, len(s)
 
 
+#: a segment is accepted when its check-grid error is below this fraction of the tolerance
+CERTIFICATE_HEADROOM = 0.9
+
+
 def _fewest(exact: Exact, s0: float, s1: float, tol: float, has_alpha: bool, n_max: int) -> Segment:
     """Smallest interval count meeting ``tol`` (doubling, then bisection on the count)."""
 
     def ok(n: int) -> tuple[bool, Segment]:
         seg = _segment(exact, s0, s1, n)
         e_mu, e_al, _ = segment_errors(seg, exact, has_alpha)
-        return max(e_mu, e_al) <= tol, seg
+        # headroom: the check grid can miss the true maximum between its points (hypothesis
+        # found 1.0036 tol at e_n 0.21875, mu_p 0, tol 1e-5 with an exact-tol acceptance)
+        return max(e_mu, e_al) <= CERTIFICATE_HEADROOM * tol, seg
 
     n, (good, seg) = 1, ok(1)
     while not good:

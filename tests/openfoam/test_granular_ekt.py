@@ -242,3 +242,22 @@ def test_feeding_wall_condition(openfoam, tmp_path):
     sn = (T_b - T_c) / (0.02 / 32 / 2)
     assert beta > 0 and T_b > T_c
     assert abs(sn - beta * T_b) <= 1e-6 * beta * T_b
+
+
+@pytest.mark.parametrize(
+    "field, old, new, message",
+    [
+        ("Theta", "restitution     0.7;", "restitution     1.5;", "restitution"),
+        ("Theta", "specularity     1;", "specularity     0;", "specularity"),
+        ("U", "specularity     1;", "specularity     2;", "specularity"),
+        ("Theta", "specularity     1;", "specularity 1; nu_max 0.7;", "nu_max"),
+    ],
+)
+def test_bad_wall_coefficients_are_refused(openfoam, tmp_path, field, old, new, message):
+    c = nh.make_case(tmp_path / "badwall", ny=4, end_time=0.001)
+    p = c / "0" / field
+    p.write_text(p.read_text().replace(old, new))
+    proc = nh.run(["pimpleFoam"], c, check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert message in out and "legal" in out, out[-2000:]

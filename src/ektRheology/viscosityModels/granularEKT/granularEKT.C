@@ -235,6 +235,7 @@ Foam::viscosityModels::granularEKT::reducedPressure() const
 {
     bool kinematic = false;
     const volScalarField* pPtr = lookupPressure(kinematic);
+    checkFinite(pPtr);      // NaN/Inf in U or p: granularMuI's message
     const scalar rho = rheology_.rho();
     const scalar rhoP = rheology_.rho_p();
     const scalar pMin = rheology_.pMin();

@@ -114,6 +114,20 @@ public:
     //- Name of the coefficients sub-dictionary
     static const word coeffsName;
 
+    //- The interface treatments (keyword interface)
+    enum class interfaceType
+    {
+        mixture,
+        alphaWeighted
+    };
+
+    //- Their names: mixture alphaWeighted
+    static const Enum<interfaceType> interfaceTypeNames;
+
+    //- OpenFOAM-muI's keywords and what replaces each (the hints of the
+    //- keyword check)
+    static const HashTable<string>& peerKeywords();
+
     //- One row of the keyword reference of granularMuICoeffs
     struct keywordDoc
     {
@@ -157,6 +171,12 @@ private:
         //- Name of the pressure field
         word pName_;
 
+        //- Interface treatment, its alpha floor and the phase fraction
+        //- field (alphaWeighted)
+        interfaceType interface_;
+        scalar alphaSmall_;
+        word alphaName_;
+
         //- The mu(I) curve
         autoPtr<muILaw> law_;
 
@@ -178,10 +198,24 @@ private:
         //- keywords are legal), then any keyword outside those refused
         void readSelectors
         (
+            const dictionary& viscosityProperties,
             const dictionary& coeffs,
             word& lawName,
             word& regName
         ) const;
+
+        //- The keyword interface: default alphaWeighted in a phase of a
+        //- two-phase mixture (the enclosing dictionary lists 'phases'),
+        //- mixture elsewhere
+        static interfaceType readInterface
+        (
+            const dictionary& viscosityProperties,
+            const dictionary& coeffs
+        );
+
+        //- FatalIOError naming the replacements when coeffs holds
+        //- OpenFOAM-muI's keywords and no law (pasted peer coefficients)
+        static void checkPeerKeywords(const dictionary& coeffs);
 
         //- The bulk density: from coeffs or the enclosing dictionary
         //- (interFoam's phase), once, and equal if given in both
@@ -211,6 +245,9 @@ public:
     //- The keywords granularRheology itself reads (the laws and the
     //- regularisations add theirs)
     static wordList coreKeywords();
+
+    //- The keywords of the interface treatment t (interface included)
+    static wordList interfaceKeywords(const interfaceType t);
 
     //- The keyword reference: every keyword of the model and its built-in
     //- laws and regularisations, in the order of docs/configuration.md
@@ -272,6 +309,22 @@ public:
                 return pName_;
             }
 
+            interfaceType interface() const
+            {
+                return interface_;
+            }
+
+            scalar alphaSmall() const
+            {
+                return alphaSmall_;
+            }
+
+            //- The granular phase fraction field (interface alphaWeighted)
+            const word& alphaName() const
+            {
+                return alphaName_;
+            }
+
             //- The mu(I) law in use (with the low-I branch, if any)
             const muILaw& law() const
             {
@@ -303,7 +356,9 @@ public:
             //- work (and output) lists of the same size; alphaPtr and LPtr
             //- are filled when set.  Cells at the cap/floor are added to
             //- nCap, nFloor; cells whose pressure was raised to pMin to
-            //- *nPFloorPtr (when set).
+            //- *nPFloorPtr (when set).  With phaseAlpha set (interface
+            //- alphaWeighted) the stress is divided by max(phaseAlpha,
+            //- alphaSmall) before the regularisation.
             void evaluate
             (
                 const UList<scalar>& p,
@@ -317,7 +372,8 @@ public:
                 UList<scalar>* LPtr,
                 label& nCap,
                 label& nFloor,
-                label* nPFloorPtr = nullptr
+                label* nPFloorPtr = nullptr,
+                const UList<scalar>* phaseAlpha = nullptr
             ) const;
 
             //- Number of entries of a list that are NaN or +-Inf (tested

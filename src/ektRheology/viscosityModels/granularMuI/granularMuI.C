@@ -236,6 +236,31 @@ void Foam::viscosityModels::granularMuI::checkFinite
 }
 
 
+const Foam::volScalarField*
+Foam::viscosityModels::granularMuI::lookupPhaseAlpha() const
+{
+    if (rheology_.interface() != granularRheology::interfaceType::alphaWeighted)
+    {
+        return nullptr;
+    }
+    const fvMesh& mesh = U_.mesh();
+    const word& aName = rheology_.alphaName();
+    const volScalarField* aPtr = mesh.findObject<volScalarField>(aName);
+    if (!aPtr)
+    {
+        FatalErrorInFunction
+            << "granularMuI " << name_ << ": interface alphaWeighted needs"
+            << " the granular phase fraction '" << aName << "' (entry"
+            << " 'alphaField' of " << granularRheology::coeffsName
+            << ", default alpha.<phase>); it exists in interFoam only." << nl
+            << "    volScalarFields here: "
+            << flatOutput(mesh.sortedNames<volScalarField>()) << nl
+            << exit(FatalError);
+    }
+    return aPtr;
+}
+
+
 Foam::tmp<Foam::volScalarField>
 Foam::viscosityModels::granularMuI::calcNu() const
 {
@@ -282,7 +307,8 @@ Foam::viscosityModels::granularMuI::calcNu() const
         const label patchi,     // -1: internal field
         label& nCap,
         label& nFloor,
-        label* nPFloorPtr
+        label* nPFloorPtr,
+        const UList<scalar>* phaseAlpha
     )
     {
         const label n = nuList.size();
@@ -301,7 +327,8 @@ Foam::viscosityModels::granularMuI::calcNu() const
             p, kinematic, gd, nuList, I, mu, pPa,
             wantAlpha ? &alpha : nullptr,
             wantL ? &L : nullptr,
-            nCap, nFloor, nPFloorPtr
+            nCap, nFloor, nPFloorPtr,
+            phaseAlpha
         );
 
         // Well-posedness of the unregularised curve: only when listed
@@ -353,6 +380,9 @@ Foam::viscosityModels::granularMuI::calcNu() const
     nGranular_ = 0;
     nPFloor_ = 0;
 
+    // interface alphaWeighted: the granular phase fraction
+    const volScalarField* alphaPtr = lookupPhaseAlpha();
+
     // Internal field
     {
         const label n = mesh.nCells();
@@ -364,9 +394,9 @@ Foam::viscosityModels::granularMuI::calcNu() const
         );
 
         // The granular region: alpha.<phase> > 0.5 (interFoam), else all
-        const volScalarField* alphaPtr =
+        const volScalarField* regionAlphaPtr =
             mesh.findObject<volScalarField>(alphaName_);
-        if (!alphaPtr)
+        if (!regionAlphaPtr)
         {
             nGranular_ = n;
             evaluateList
@@ -377,7 +407,8 @@ Foam::viscosityModels::granularMuI::calcNu() const
                 -1,
                 nCap_,
                 nFloor_,
-                &nPFloor_
+                &nPFloor_,
+                alphaPtr ? &alphaPtr->primitiveField() : nullptr
             );
         }
         else
@@ -390,9 +421,10 @@ Foam::viscosityModels::granularMuI::calcNu() const
                 -1,
                 nCap_,
                 nFloor_,
-                nullptr
+                nullptr,
+                alphaPtr ? &alphaPtr->primitiveField() : nullptr
             );
-            const scalarField& a = alphaPtr->primitiveField();
+            const scalarField& a = regionAlphaPtr->primitiveField();
             const scalarField& pInt = tpInt();
             // p <= pMin/rho (kinematic): no product that could overflow
             const scalar pMinField =
@@ -430,7 +462,8 @@ Foam::viscosityModels::granularMuI::calcNu() const
         label nc = 0, nf = 0;
         evaluateList
         (
-            tpPatch(), gdBf[patchi], nuBf[patchi], patchi, nc, nf, nullptr
+            tpPatch(), gdBf[patchi], nuBf[patchi], patchi, nc, nf, nullptr,
+            alphaPtr ? &alphaPtr->boundaryField()[patchi] : nullptr
         );
     }
 

@@ -467,6 +467,22 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
     );
     const word pName(ektIO::getWordOrDefault(coeffs, "pressure", "p"));
 
+    // I = gammaDot d sqrt(rho_p/p_Pa) <= gammaDot d sqrt(rho_p/pMin): the
+    // factor must be finite (the law then takes any finite I)
+    const scalar dSqrtRhoP = d*std::sqrt(rhoP);
+    const scalar cMax = dSqrtRhoP/std::sqrt(pMin);
+    if (!std::isfinite(dSqrtRhoP) || !(cMax < 1e30))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Entries 'd' = " << ektIO::num(d).c_str() << " m, 'rho_p' = "
+            << ektIO::num(rhoP).c_str() << " kg/m3 and 'pMin' = "
+            << ektIO::num(pMin).c_str() << " Pa give I/gammaDot = d"
+            << " sqrt(rho_p/pMin) = " << ektIO::num(cMax).c_str()
+            << " s, too large to form I: legal d sqrt(rho_p/pMin) < 1e30 s"
+            << nl << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+
     // Interface treatment (interFoam)
     const interfaceType iface = readInterface(viscosityProperties, coeffs);
     scalar alphaSmall = 0.01;
@@ -484,22 +500,6 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
             alphaSmall
         );
         alphaName = ektIO::getWordOrDefault(coeffs, "alphaField", alphaName);
-    }
-
-    // I = gammaDot d sqrt(rho_p/p_Pa) <= gammaDot d sqrt(rho_p/pMin): the
-    // factor must be finite (the law then takes any finite I)
-    const scalar dSqrtRhoP = d*std::sqrt(rhoP);
-    const scalar cMax = dSqrtRhoP/std::sqrt(pMin);
-    if (!std::isfinite(dSqrtRhoP) || !(cMax < 1e30))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "Entries 'd' = " << ektIO::num(d).c_str() << " m, 'rho_p' = "
-            << ektIO::num(rhoP).c_str() << " kg/m3 and 'pMin' = "
-            << ektIO::num(pMin).c_str() << " Pa give I/gammaDot = d"
-            << " sqrt(rho_p/pMin) = " << ektIO::num(cMax).c_str()
-            << " s, too large to form I: legal d sqrt(rho_p/pMin) < 1e30 s"
-            << nl << "    in dictionary " << coeffs.name() << nl
-            << exit(FatalIOError);
     }
 
     // Optional output: the names now, whether the law defines them below

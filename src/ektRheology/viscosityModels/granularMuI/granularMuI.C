@@ -172,31 +172,6 @@ Foam::viscosityModels::granularMuI::lookupPressure(bool& kinematic) const
 }
 
 
-const Foam::volScalarField*
-Foam::viscosityModels::granularMuI::lookupPhaseAlpha() const
-{
-    if (rheology_.interface() != granularRheology::interfaceType::alphaWeighted)
-    {
-        return nullptr;
-    }
-    const fvMesh& mesh = U_.mesh();
-    const word& aName = rheology_.alphaName();
-    const volScalarField* aPtr = mesh.findObject<volScalarField>(aName);
-    if (!aPtr)
-    {
-        FatalErrorInFunction
-            << "granularMuI " << name_ << ": interface alphaWeighted needs"
-            << " the granular phase fraction '" << aName << "' (entry"
-            << " 'alphaField' of " << granularRheology::coeffsName
-            << ", default alpha.<phase>); it exists in interFoam only." << nl
-            << "    volScalarFields here: "
-            << flatOutput(mesh.sortedNames<volScalarField>()) << nl
-            << exit(FatalError);
-    }
-    return aPtr;
-}
-
-
 void Foam::viscosityModels::granularMuI::checkFinite
 (
     const volScalarField* pPtr
@@ -258,6 +233,31 @@ void Foam::viscosityModels::granularMuI::checkFinite
         << " diverged: reduce deltaT / maxCo or check the boundary"
         << " conditions" << nl
         << exit(FatalError);
+}
+
+
+const Foam::volScalarField*
+Foam::viscosityModels::granularMuI::lookupPhaseAlpha() const
+{
+    if (rheology_.interface() != granularRheology::interfaceType::alphaWeighted)
+    {
+        return nullptr;
+    }
+    const fvMesh& mesh = U_.mesh();
+    const word& aName = rheology_.alphaName();
+    const volScalarField* aPtr = mesh.findObject<volScalarField>(aName);
+    if (!aPtr)
+    {
+        FatalErrorInFunction
+            << "granularMuI " << name_ << ": interface alphaWeighted needs"
+            << " the granular phase fraction '" << aName << "' (entry"
+            << " 'alphaField' of " << granularRheology::coeffsName
+            << ", default alpha.<phase>); it exists in interFoam only." << nl
+            << "    volScalarFields here: "
+            << flatOutput(mesh.sortedNames<volScalarField>()) << nl
+            << exit(FatalError);
+    }
+    return aPtr;
 }
 
 
@@ -381,7 +381,7 @@ Foam::viscosityModels::granularMuI::calcNu() const
     nPFloor_ = 0;
 
     // interface alphaWeighted: the granular phase fraction
-    const volScalarField* phaseAlphaPtr = lookupPhaseAlpha();
+    const volScalarField* alphaPtr = lookupPhaseAlpha();
 
     // Internal field
     {
@@ -394,9 +394,9 @@ Foam::viscosityModels::granularMuI::calcNu() const
         );
 
         // The granular region: alpha.<phase> > 0.5 (interFoam), else all
-        const volScalarField* alphaPtr =
+        const volScalarField* regionAlphaPtr =
             mesh.findObject<volScalarField>(alphaName_);
-        if (!alphaPtr)
+        if (!regionAlphaPtr)
         {
             nGranular_ = n;
             evaluateList
@@ -408,7 +408,7 @@ Foam::viscosityModels::granularMuI::calcNu() const
                 nCap_,
                 nFloor_,
                 &nPFloor_,
-                phaseAlphaPtr ? &phaseAlphaPtr->primitiveField() : nullptr
+                alphaPtr ? &alphaPtr->primitiveField() : nullptr
             );
         }
         else
@@ -422,9 +422,9 @@ Foam::viscosityModels::granularMuI::calcNu() const
                 nCap_,
                 nFloor_,
                 nullptr,
-                phaseAlphaPtr ? &phaseAlphaPtr->primitiveField() : nullptr
+                alphaPtr ? &alphaPtr->primitiveField() : nullptr
             );
-            const scalarField& a = alphaPtr->primitiveField();
+            const scalarField& a = regionAlphaPtr->primitiveField();
             const scalarField& pInt = tpInt();
             // p <= pMin/rho (kinematic): no product that could overflow
             const scalar pMinField =
@@ -463,7 +463,7 @@ Foam::viscosityModels::granularMuI::calcNu() const
         evaluateList
         (
             tpPatch(), gdBf[patchi], nuBf[patchi], patchi, nc, nf, nullptr,
-            phaseAlphaPtr ? &phaseAlphaPtr->boundaryField()[patchi] : nullptr
+            alphaPtr ? &alphaPtr->boundaryField()[patchi] : nullptr
         );
     }
 

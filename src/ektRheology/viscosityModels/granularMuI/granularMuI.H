@@ -288,15 +288,15 @@ protected:
         //- dimensions or a field still missing once the time loop runs
         const volScalarField* lookupPressure(bool& kinematic) const;
 
-        //- The granular phase fraction with interface alphaWeighted
-        //- (FatalError when it does not exist), else nullptr
-        const volScalarField* lookupPhaseAlpha() const;
-
         //- FatalError naming the field, the number of cells (and boundary
         //- faces) and the time when U or the pressure holds a NaN or Inf:
         //- checked before any comparison, so the same with FOAM_SIGFPE on
         //- (where the first comparison would raise SIGFPE) and off
         void checkFinite(const volScalarField* pPtr) const;
+
+        //- The granular phase fraction with interface alphaWeighted
+        //- (FatalError when it does not exist), else nullptr
+        const volScalarField* lookupPhaseAlpha() const;
 
         //- Calculate and return the laminar viscosity (fills the optional
         //- fields and the counts)

@@ -12,9 +12,9 @@ number of steps by ``pimpleFoam`` with:
   EKTdirect (it does not change the per-cell f1 inversion, so it should cost the same).
 
 Where the time goes inside a step is measured with callgrind (instruction counts, not
-seconds: see docs/non-local.md for the command and the breakdown). The variants with
-``conduction off`` or ``ddtTheta off`` are not timed: from rest on this case they end in a
-floating-point exception (64 and 256 cells respectively; docs/non-local.md, Limits).
+seconds: see docs/non-local.md for the command and the breakdown). ``make_case`` also builds
+the variants ``no-conduction`` and ``no-ddt`` (with a symmetric Theta solver), which used to end
+in a floating-point exception from rest (docs/non-local.md, "Robustness"); they are not timed.
 
 Runs alternate (A B C A B C ...) so that a change in the machine's load falls on every
 variant alike; each row is the median of ``--repeats`` ``ExecutionTime`` (CPU) figures, and the
@@ -66,8 +66,9 @@ def make_case(variant: str, n: int, steps: int, dst: Path) -> Path:
     bm["blocks"] = blocks
     cd = FoamFile(dst / "system" / "controlDict")
     with cd:
-        # 1e-3 s on 64 cells (the tutorials' maxDeltaT); the lagged p -> nu -> U coupling blows
-        # up at that step on 256 cells (both models), so the step shrinks with the cell size
+        # 1e-3 s on 64 cells (the tutorials' maxDeltaT), shrinking with the cell size: needed with
+        # the 2 pressure correctors the tutorials had (SIGFPE at 1e-3 s on 256 cells, both models);
+        # kept so that the cost per step stays comparable with the results measured then
         dt = 1e-3 * min(1.0, 64 / n)
         cd["adjustTimeStep"] = False
         cd["deltaT"] = dt

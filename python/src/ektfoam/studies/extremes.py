@@ -823,8 +823,11 @@ def measure(spec: Spec, run: ExtremeRun) -> tuple[dict[str, float], str]:
 
 # --- the matrix of docs/extremes.md ------------------------------------------------------------
 
-#: stiff regularisations need more pressure correctors (see docs/extremes.md)
+#: stiff regularisations need more pressure correctors (see docs/extremes.md); the inclined
+#: tutorials have 4 since the robustness work of docs/non-local.md, so this only states it
 STIFF = {"PIMPLE/nCorrectors": 4}
+#: the 2 correctors the tutorials had when docs/extremes.md was measured
+TWO_CORRECTORS = {"PIMPLE/nCorrectors": 2}
 #: a larger step for the 32-cell inclined plane: stable at 4e-3 (5e-3 is not), but at 21.5 deg
 #: the surface speed then overshoots its steady value by 24 % on the way (monotone at 2e-3)
 COARSE_STEP = {"maxDeltaT": 4e-3}
@@ -898,8 +901,8 @@ def matrix(factor: float = 1e6) -> list[Spec]:
         Spec(
             "rest 20 cap 1 (2 corr.)",
             "rest",
-            "20 deg, cap nuMax 1, tutorial's 2 pressure correctors",
-            **{**stiff_rest, "fv_solution": {}},
+            "20 deg, cap nuMax 1, 2 pressure correctors (the tutorial's until the robustness work)",
+            **{**stiff_rest, "fv_solution": TWO_CORRECTORS},
             reg="cap",
             reg_values={"nuMax": 1.0, "nuMin": 1e-7},
         ),

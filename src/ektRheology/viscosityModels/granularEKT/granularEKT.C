@@ -37,6 +37,7 @@ License
 #include "surfaceFields.H"
 #include "fvMesh.H"
 #include "Time.H"
+#include "lduMatrix.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -96,6 +97,41 @@ namespace
         }
         return bool(sw);
     }
+
+    // The names a table of OpenFOAM's run-time selection knows, sorted
+    template<class Table>
+    Foam::wordList tableNames(const Table* table)
+    {
+        return table ? table->sortedToc() : Foam::wordList();
+    }
+
+    // Is 'name' in a symmetric (or asymmetric) table of lduMatrix::Type?
+    template<class Type>
+    bool inTable(const Foam::word& name, const bool symmetric)
+    {
+        return symmetric
+          ? (Type::symMatrixConstructorTablePtr_
+          && Type::symMatrixConstructorTablePtr_->found(name))
+          : (Type::asymMatrixConstructorTablePtr_
+          && Type::asymMatrixConstructorTablePtr_->found(name));
+    }
+
+    template<class Type>
+    Foam::string legalNames(const bool symmetric)
+    {
+        const Foam::wordList names
+        (
+            symmetric
+          ? tableNames(Type::symMatrixConstructorTablePtr_)
+          : tableNames(Type::asymMatrixConstructorTablePtr_)
+        );
+        Foam::string out;
+        forAll(names, i)
+        {
+            out += (i ? ", " : "") + names[i];
+        }
+        return out;
+    }
 }
 
 
@@ -107,6 +143,21 @@ Foam::IOobject Foam::viscosityModels::granularEKT::ThetaIO
     const volVectorField& U
 )
 {
+    // Before anything else of the model: in interFoam the missing 0/Theta
+    // would be reported first and hide the real problem
+    if (viscosityProperties.parent().found("phases", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(viscosityProperties)
+            << "transportModel granularEKT is single-phase only (pimpleFoam,"
+            << " simpleFoam, nonNewtonianIcoFoam): its Theta equation has"
+            << " no phase fraction, so in interFoam it would carry"
+            << " granular temperature through the air and across the"
+            << " interface." << nl
+            << "    For the granular phase " << viscosityProperties.dictName()
+            << " of interFoam use transportModel granularMuI (the local"
+            << " mu(I) of the same theory)" << nl
+            << exit(FatalIOError);
+    }
     word name("Theta");
     if (viscosityProperties.isDict(coeffsName))
     {
@@ -219,6 +270,8 @@ void Foam::viscosityModels::granularEKT::readEKTCoeffs
     constants_.add("d", rheology_.d());
     constants_.add("ThetaMin", ThetaMin_);
 
+    checkThetaSolvers();
+
     Info<< "granularEKT " << name_ << ": Theta field " << Theta_.name()
         << ", ThetaMin " << ThetaMin_ << " m2/s2, nuEffMax " << nuEffMax_
         << " m2/s, nThetaIter " << nThetaIter_ << ", conduction "
@@ -227,6 +280,97 @@ void Foam::viscosityModels::granularEKT::readEKTCoeffs
         << "    c1 " << c.c1() << " c2 " << c.c2() << " c3 " << c.c3()
         << " c4 " << c.c4() << " (M " << c.M() << "), K " << c.K()
         << ", R " << c.R() << endl;
+}
+
+
+void Foam::viscosityModels::granularEKT::checkThetaSolvers() const
+{
+    // The Theta matrix: diagonal without conduction and transport,
+    // symmetric with conduction only (laplacian + Sp; the wall conditions
+    // add to the diagonal and the source), asymmetric with the transport
+    // term div(phi, Theta). OpenFOAM picks solver, preconditioner and
+    // smoother by name from that matrix type's table (lduMatrix::solver::New)
+    // and stops in the first time step with "Unknown symmetric matrix
+    // preconditioner type DILU" when the fvSolution entry does not fit:
+    // said here at read time, with the cause and what to write
+    if (!conduction_ && !ddtTheta_)
+    {
+        return;     // diagonal: any entry (OpenFOAM's diagonalSolver)
+    }
+    const bool symmetric = !ddtTheta_;
+    const fvMesh& mesh = U_.mesh();
+    if (!mesh.solutionDict().isDict("solvers"))
+    {
+        return;
+    }
+    const dictionary& solvers = mesh.solutionDict().subDict("solvers");
+    const word kind(symmetric ? "symmetric" : "asymmetric");
+    const word why
+    (
+        symmetric
+      ? "ddtTheta off leaves conduction and dissipation only"
+      : "ddtTheta on: the transport term div(phi,Theta) is asymmetric"
+    );
+
+    for (const bool final : {false, true})
+    {
+        const word name(Theta_.select(final));
+        if (!solvers.found(name))
+        {
+            continue;   // OpenFOAM names a missing entry itself
+        }
+        const dictionary& sd = solvers.subDict(name);
+        struct part { word key; word value; bool ok; string legal; };
+        List<part> parts;
+        if (sd.found("solver", keyType::LITERAL))
+        {
+            const word v(sd.get<word>("solver", keyType::LITERAL));
+            parts.append
+            ({
+                "solver", v, inTable<lduMatrix::solver>(v, symmetric),
+                legalNames<lduMatrix::solver>(symmetric)
+            });
+        }
+        if (sd.found("preconditioner", keyType::LITERAL))
+        {
+            const word v(lduMatrix::preconditioner::getName(sd));
+            parts.append
+            ({
+                "preconditioner", v,
+                inTable<lduMatrix::preconditioner>(v, symmetric),
+                legalNames<lduMatrix::preconditioner>(symmetric)
+            });
+        }
+        if (sd.found("smoother", keyType::LITERAL))
+        {
+            const word v(lduMatrix::smoother::getName(sd));
+            parts.append
+            ({
+                "smoother", v, inTable<lduMatrix::smoother>(v, symmetric),
+                legalNames<lduMatrix::smoother>(symmetric)
+            });
+        }
+        for (const part& pt : parts)
+        {
+            if (!pt.ok)
+            {
+                FatalIOErrorInFunction(sd)
+                    << "transportModel granularEKT: the Theta matrix is "
+                    << kind << " (" << why << "), and fvSolution solvers/"
+                    << name << " has " << pt.key << " " << pt.value
+                    << ", which OpenFOAM has for "
+                    << (symmetric ? "asymmetric" : "symmetric")
+                    << " matrices only." << nl
+                    << "    Legal " << pt.key << " for "
+                    << (symmetric ? "a " : "an ") << kind << " matrix: " << pt.legal.c_str() << nl
+                    << "    e.g. " << name << " { solver "
+                    << (symmetric ? "PCG; preconditioner DIC;"
+                                  : "PBiCGStab; preconditioner DILU;")
+                    << " tolerance 1e-14; relTol 0; }" << nl
+                    << exit(FatalIOError);
+            }
+        }
+    }
 }
 
 
@@ -335,7 +479,35 @@ void Foam::viscosityModels::granularEKT::solveTheta
 
     const volScalarField V(sqrt(max(Theta_, TMin)));
 
-    // Production (explicit) and the dissipation coefficient (implicit)
+    // The local source S(Theta) = production - dissipation,
+    //   production  = K d P gammaDot^2/Theta^1/2                ~ Theta^-1/2
+    //   dissipation = (c3/c1) P Theta^1/2/(d ell), ell = max(1, L* r),
+    //                 r = d gammaDot/Theta^1/2: ~ Theta^3/2 where ell = 1,
+    //                 ~ Theta where ell > 1 (q = 3/2 or 1),
+    // goes into the matrix in one of two forms, both with the balance itself
+    // as fixed point (the steady states do not depend on the choice), both
+    // keeping Theta > 0 (positive diagonal, source >= 0):
+    // - Picard (explicit production, dissipation with the coefficient of
+    //   the previous Theta0): where ell0 = 1 it reaches the local balance in
+    //   one solve from any Theta0; from a hot cell where ell0 > 1 it falls to
+    //   Theta_eq (Theta_eq/Theta0)^1/2, below the balance, and from a cold
+    //   one it jumps above it (a jump ~ Theta0^-1/2): an oscillation that,
+    //   without conduction to spread it, made one-cell shear bands and then
+    //   SIGFPE (conduction off, 256 cells, 1e-3 s, even with 4 pressure
+    //   correctors);
+    // - Newton about Theta0, S ~ S0 + S'(Theta0)(Theta - Theta0):
+    //   (prod0/2 + q diss0)/Theta0 in the matrix, (3/2) prod0 + (q - 1) diss0
+    //   explicit: Theta moves at most 3-fold per solve and converges
+    //   quadratically near the balance.
+    // Newton is used without conduction (every cell at its local balance)
+    // and, with conduction, where dissipation >= production (a cell above
+    // its local balance). Where production > dissipation with conduction
+    // (the excess conducted away, e.g. to a base that drains energy) the
+    // production stays explicit: Newton there lagged the conductive balance
+    // (a layer decelerating below h_stop kept 70 % more velocity after 3 s
+    // than the time-converged run; explicit: 2e-5). docs/non-local.md,
+    // "Robustness"
+    const volScalarField::Internal T0(max(Theta_(), TMin));
     const volScalarField::Internal prod
     (
         c.K()*d*P()*sqr(gammaDot())/V()
@@ -344,10 +516,35 @@ void Foam::viscosityModels::granularEKT::solveTheta
     (
         (c.c3()/c.c1())*P()/(d*ell_()*V())
     );
+    // Newton weights: w on the production, qm = w (q - 1) on the dissipation
+    volScalarField::Internal w
+    (
+        IOobject
+        (
+            "granularEKT:newton",
+            U_.time().timeName(),
+            U_.mesh(),
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        U_.mesh(),
+        dimensionedScalar(dimless, Zero)
+    );
+    volScalarField::Internal qm(w);
+    forAll(w, i)
+    {
+        if (!conduction_ || prod[i] <= dissCoeff[i]*T0[i])
+        {
+            w[i] = 1;
+            qm[i] = (ell_[i] > 1) ? 0 : 0.5;
+        }
+    }
 
     fvScalarMatrix TEqn
     (
-        fvm::Sp(dissCoeff, Theta_) - prod
+        fvm::Sp(0.5*w*prod/T0 + (1 + qm)*dissCoeff, Theta_)
+      - (1 + 0.5*w)*prod - qm*dissCoeff*T0
     );
     if (conduction_)
     {

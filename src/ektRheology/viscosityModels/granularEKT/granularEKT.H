@@ -49,12 +49,26 @@ Description
         mu       = s/p = K d gammaDot/Theta^1/2   (field muEKT)
     \endverbatim
     (divided through by rho_p: the balance of Jenkins & Berzi in
-    kinematic units; K = c2/c1).  Dissipation is linearised into the
-    matrix, fvm::Sp((c3/c1) P/(d ell Theta_old^1/2), Theta); production is
-    explicit; fvm::laplacian for the conduction.  In steady homogeneous
-    shear production = dissipation is the seed's Eq. 4, so the model
-    reproduces granularMuI with law EKTdirect (test to 1e-6 on nu_eff);
-    with conduction off it does so cell by cell.
+    kinematic units; K = c2/c1).  The local source production -
+    dissipation goes into the matrix by Newton about the previous Theta0
+    (both terms; Theta moves at most 3-fold per solve) without conduction
+    and where dissipation >= production, and with an explicit production
+    and the dissipation coefficient of Theta0 where production exceeds
+    dissipation with conduction (Newton there lagged the conductive
+    balance); every form has the balance as fixed point and keeps
+    Theta > 0 (docs/non-local.md, "Robustness").  fvm::laplacian for the
+    conduction.  In steady homogeneous shear production = dissipation is
+    the seed's Eq. 4, so the model reproduces granularMuI with law
+    EKTdirect (test to 1e-6 on nu_eff); with conduction off it does so
+    cell by cell.
+
+    The Theta matrix is asymmetric with ddtTheta on (transport), symmetric
+    with ddtTheta off, diagonal with both off: fvSolution's Theta and
+    ThetaFinal entries are checked at read time against OpenFOAM's tables
+    of that symmetry (ddtTheta off with the tutorial's PBiCGStab/DILU:
+    FatalError naming DIC).  Single-phase solvers only: in an interFoam
+    phase the model stops at read time (its Theta equation has no phase
+    fraction).
 
     Pressure: exactly as granularMuI (the same code, inherited): the field
     named by 'pressure' in granularMuICoeffs, looked up in correct()
@@ -75,10 +89,16 @@ Description
     correct() (lagged, as with every viscosityModel).  correct() runs
     nThetaIter passes of (closures from the current Theta, one Theta
     solve).  Measured (32-cell inclined column from rest, docs/non-local.md):
-    1 and 3 passes give the same steady state (2e-8 in u, 3e-8 in Theta);
-    with 1 pass the start-up lags (mean velocity 38 % lower at 0.1 s,
-    3.5 % at 1 s, 0.04 % at 5 s), 3 passes cost 14 % more.  ddtTheta off
-    drops the transient term (quasi-steady Theta: use nThetaIter > 1).
+    1 and 3 passes give the same steady state (1e-8 in u, 2e-8 in Theta);
+    with 1 pass the start-up differs (mean velocity 11 % higher at 0.1 s,
+    0.9 % at 1 s, 0.014 % at 5 s).  ddtTheta off drops the transient term
+    (quasi-steady Theta: use nThetaIter > 1).
+
+    With pimpleFoam, 4 pressure correctors (nCorrectors 4, the inclined
+    tutorials): with 2 the pressure where the viscous diffusion number
+    nu deltaT/dy^2 is large is left non-hydrostatic, the pressure-dependent
+    viscosity reads it and the run blows up (256 cells at 1e-3 s, the Theta
+    floor without conduction); measured limits in docs/non-local.md.
 
     The volume fraction (field nuEKT) and the stress ratio (muEKT) are
     registered fields (written), used by the wall conditions
@@ -177,6 +197,11 @@ class granularEKT
 
         //- Read the granularEKTCoeffs (and the closures of the law)
         void readEKTCoeffs(const dictionary& viscosityProperties);
+
+        //- FatalError at read time when fvSolution's Theta solver,
+        //- preconditioner or smoother does not exist for the symmetry of
+        //- the Theta matrix (symmetric with ddtTheta off)
+        void checkThetaSolvers() const;
 
         //- P = p_Pa/rho_p [m2/s2], with boundary values
         tmp<volScalarField> reducedPressure() const;

@@ -4,14 +4,15 @@ A coarse copy (10 cells across the column, 455 cells) of tutorials/columnCollaps
 serial and on 2 processes. The experimental numbers are the published fits worked out by
 hand (Lube et al. 2004: 1.24 a, 0.88 a^(1/6); Lajeunesse et al. 2004 as quoted by Staron &
 Hinch 2005: 2.0 a^(1/2), plateau 0.74); the volumes are those of the cylinder
-(pi R0^2 H0) and of its wedge (tan(2.5 deg) R0^2 H0).
+(pi R0^2 H0) and of its wedge (tan(2.5 deg) R0^2 H0). The front is where the thickness
+first falls below one grain diameter (frontGrains 1, d = 1 mm = 0.2 cell here).
 
 Serial = parallel: the decomposed run (method simple, 2 x 1 x 1, split along r) gives the
 serial deposit within TOL_PARALLEL. The two runs' linear solves differ in round-off (NOTES.md:
 1e-5 relative in a short transient); over the ~2300 steps of the collapse this was measured at
-4e-7 R0 on the runout, 2.4e-5 R0 on the height and 7e-7 on the volume. The tolerances: 1e-3 R0
-on the front and the height (a hundredth of a cell at 10 cells, 40 times the measured height
-difference) and 1e-5 on the volume (the solver's own conservation error, 9e-6 at 16 cells).
+1.1e-5 R0 on the runout, 2.4e-5 R0 on the height and 7e-7 on the volume. The tolerances: 1e-3 R0
+on the front and the height (a hundredth of a cell at 10 cells, 40 times the measured
+differences) and 1e-5 on the volume (the solver's own conservation error, 9e-6 at 16 cells).
 """
 from __future__ import annotations
 

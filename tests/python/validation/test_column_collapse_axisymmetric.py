@@ -135,3 +135,21 @@ def test_kind_and_sweep_geometry():
     head, _, row = cs.table([run], g3).splitlines()
     assert "(L-R0)/R0 sim" in head and "H/R0 Lajeunesse" in head
     assert "| 1.24 | 2 |" in row and "| 0.88 | 0.74 |" in row
+
+
+def test_front_threshold_half_cell_or_grains(tmp_path):
+    case = tmp_path / "c"
+    (case / "system").mkdir(parents=True)
+    (case / "constant").mkdir()
+    col = cc.Column(case, 1.0, 0.05, 0.05, 0.004, 0.2, 0.0625, 0.07, "axisymmetric", 5.0)
+    assert cc.front_threshold(case, col) == pytest.approx(0.002)            # no spec: half a cell
+    (case / "system" / "ektValidation").write_text("kind columnCollapseAxisymmetric; frontGrains 2;")
+    with pytest.raises(ValueError, match="grain diameter d"):
+        cc.front_threshold(case, col)
+    (case / "constant" / "transportProperties").write_text(
+        "phases (granular air); granular { transportModel granularMuI; granularMuICoeffs { d 1e-3; } }"
+    )
+    assert cc.front_threshold(case, col) == pytest.approx(2e-3)             # 2 grains of 1 mm
+    (case / "system" / "ektValidation").write_text("kind columnCollapseAxisymmetric; frontGrains 100;")
+    with pytest.raises(ValueError, match="below H0"):
+        cc.front_threshold(case, col)

@@ -59,6 +59,7 @@ __all__ = [
     "read_column",
     "deposit_profile",
     "front_position",
+    "front_threshold",
     "runout_lube",
     "runout_lajeunesse",
     "runout_lagree",
@@ -294,6 +295,7 @@ class Deposit:
     height: np.ndarray  #: H(t) = max h [m]
     x: np.ndarray  #: cell-column centres [m]
     profiles: list[np.ndarray]  #: h(x) at every written time [m]
+    h_front: float = math.nan  #: thickness at which the front is placed [m] (:func:`front_threshold`)
 
     @property
     def runout(self) -> float:
@@ -325,10 +327,36 @@ class Deposit:
         return float(np.sum(self.profiles[i] * self.measure()))
 
 
+def front_threshold(case: str | Path, col: Column) -> float:
+    """Thickness [m] below which the deposit ends (the front): ``frontGrains`` grain diameters if
+    the case's ``system/ektValidation`` has that entry (``d`` from ``granular/granularMuICoeffs``
+    of ``constant/transportProperties``), else half a cell.
+
+    Half a cell (the planar tutorial) moves with the mesh: on a deposit whose toe tapers over
+    many cells, as the axisymmetric one does, the front then walks out with each refinement. A
+    thickness of grains (``tutorials/columnCollapse3D``: one grain, the edge of the continuous
+    deposit as the experiments measure it) is the same on every mesh.
+    """
+    case = Path(case)
+    spec = case / "system" / "ektValidation"
+    if not (spec.is_file() and "frontGrains" in (entries := dictionary(spec))):
+        return 0.5 * col.dx
+    grains = as_float(entries["frontGrains"], f"{spec}: frontGrains")
+    transport = case / "constant" / "transportProperties"
+    coeffs = dictionary(transport).get("granular", {}).get("granularMuICoeffs", {}) if transport.is_file() else {}
+    if "d" not in coeffs:
+        raise ValueError(f"{spec}: frontGrains needs the grain diameter d in granular/granularMuICoeffs of {transport}")
+    value = grains * as_float(coeffs["d"], f"{transport}: granular/granularMuICoeffs/d")
+    if not (0 < value < col.H0):
+        raise ValueError(f"{spec}: frontGrains {grains:g} d = {value:g} m must be > 0 and below H0 = {col.H0:g} m")
+    return value
+
+
 def analyse(case: str | Path) -> Deposit:
-    """Front and height at every written time of a finished case."""
+    """Front and height at every written time of a finished case (front: :func:`front_threshold`)."""
     case = Path(case)
     col = read_column(case)
+    h_front = front_threshold(case, col)
     C = cell_centres(case, "0")
     times, fronts, heights, profiles = [], [], [], []
     x: np.ndarray | None = None
@@ -337,13 +365,13 @@ def analyse(case: str | Path) -> Deposit:
             continue
         x, h = deposit_profile(case, name, C)
         times.append(float(name))
-        fronts.append(front_position(x, h, 0.5 * col.dx))
+        fronts.append(front_position(x, h, h_front))
         heights.append(float(h.max()))
         profiles.append(h)
     if len(times) < 2:
         raise FileNotFoundError(f"{case}: fewer than two written times with {PHASE}; run the solver")
     assert x is not None  # set with the first of the (>= 2) times
-    return Deposit(col, np.array(times), np.array(fronts), np.array(heights), x, profiles)
+    return Deposit(col, np.array(times), np.array(fronts), np.array(heights), x, profiles, h_front)
 
 
 # --- validation --------------------------------------------------------------------------------

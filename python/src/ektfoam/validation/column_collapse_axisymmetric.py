@@ -3,8 +3,9 @@
 A cylinder of grains of radius ``R0`` and height ``H0 = a R0`` collapses on a rough bed under
 air, computed on a one-cell wedge (``columnGeometry axisymmetric`` in ``constant/column``).
 The reading, the deposit thickness ``h(r) = sum_y alpha dy``, the front (where ``h`` first
-falls below half a cell walking out from the axis) and the band check are those of the planar
-collapse (:mod:`ektfoam.validation.column_collapse`); what changes is the measure of the bed,
+falls below ``frontGrains`` grain diameters walking out from the axis; the tutorial: one grain,
+:func:`~ektfoam.validation.column_collapse.front_threshold`) and the band check are those of
+the planar collapse (:mod:`ektfoam.validation.column_collapse`); what changes is the measure of the bed,
 ``2 pi r dr`` instead of ``dx`` (:meth:`~ektfoam.validation.column_collapse.Deposit.measure`),
 and the experimental fits.
 
@@ -128,7 +129,14 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
     if col.geometry != "axisymmetric":
         raise ValueError(f"{case}: constant/column is {col.geometry}; validate it with kind columnCollapse")
     checks = [
-        cc.band_check("runout (L - R0)/R0", col.a, dep.runout, RUNOUT_FITS, tol["runoutBand"]),
+        cc.band_check(
+            "runout (L - R0)/R0",
+            col.a,
+            dep.runout,
+            RUNOUT_FITS,
+            tol["runoutBand"],
+            extra=f"front where h(r) first falls below {dep.h_front:.3g} m = {dep.h_front / col.dx:.2g} cell",
+        ),
         cc.band_check(
             "deposit height H/R0",
             col.a,

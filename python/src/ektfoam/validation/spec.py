@@ -16,6 +16,7 @@ KINDS: dict[str, str] = {
     "nonLocalIncline": "ektfoam.validation.nonlocal_incline",
     "nonLocalHstop": "ektfoam.validation.nonlocal_hstop",
     "nonLocalCouette": "ektfoam.validation.nonlocal_couette",
+    "sidewallChute": "ektfoam.validation.sidewall_chute",
 }
 
 

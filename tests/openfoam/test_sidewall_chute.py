@@ -1,4 +1,4 @@
-"""The sidewallChute tutorial through its Allrun, small: 16 x 8 cells (the tutorial has 64 x 32).
+"""The sidewallChute tutorial through its Allrun, small: 16 x 16 cells (the tutorial has 32 x 32).
 
 What is recomputed here by hand, not read from the validation code: the weight along the slope
 of the slice, g sin(theta) W H L; the hydrostatic pressure g cos(theta) (H - z); the 2D Bagnold
@@ -9,7 +9,7 @@ so the comparisons with the reference get the coarse-mesh tolerances set below, 
 (balance, symmetry, pressure) keep the tutorial's.
 
 mpirun -np 2 (the gap split in two, method simple) against serial: the same converged steady
-state, U within 1e-6 of its maximum (measured: docs/sidewallChute.md).
+state, U within 1e-8 of its maximum (measured 5.7e-11 on 16 x 16: docs/sidewallChute.md).
 """
 from __future__ import annotations
 
@@ -29,17 +29,17 @@ from ektfoam.validation.report import all_passed
 
 TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "sidewallChute"
 NY = 16
-W, H, THETA, G = 0.04, 0.02, 25.0, 9.81
+W, H, THETA, G = 0.02, 0.02, 25.0, 9.81
 MU_S, MU_2, I_0, D, PHI = math.tan(math.radians(20.9)), math.tan(math.radians(32.76)), 0.279, 5.3e-4, 0.6
-#: against the cross-section reference on 16 x 8 cells (measured errors, docs/sidewallChute.md)
-COARSE = {
-    "surfaceVelocity": 0.25,
-    "surfaceProfileRms": 0.25,
-    "centreProfileRms": 0.15,
-    "flowingDepth": 0.25,
-    "sidewallShare": 0.05,
+#: against the cross-section reference on 16 x 16 cells (measured errors, docs/sidewallChute.md)
+COARSE = {  # measured on 16 x 16: 0.284, 0.220, 0.087, 0.223, 0.021 (x 1.25, rounded up)
+    "surfaceVelocity": 0.36,
+    "surfaceProfileRms": 0.28,
+    "centreProfileRms": 0.11,
+    "flowingDepth": 0.28,
+    "sidewallShare": 0.03,
 }
-PAR_TOL = 1e-6
+PAR_TOL = 1e-8  # measured 5.7e-11 on 16 x 16 (both runs converged to the Ux initial residual 1e-12)
 
 
 def _allrun(case: Path, *args: str, timeout: float = 900) -> subprocess.CompletedProcess[str]:
@@ -98,7 +98,7 @@ def test_fields_against_hand_values(serial):
     I_theta = I_0 * (tan - MU_S) / (MU_2 - tan)
     z_top = C[2].max()
     u_bagnold = 2 / 3 * I_theta * math.sqrt(PHI * G * math.cos(math.radians(THETA))) / D * (H**1.5 - (H - z_top) ** 1.5)
-    assert u_bagnold == pytest.approx(1.076, rel=2e-3)
+    assert u_bagnold == pytest.approx(1.0868, rel=2e-3)  # I_theta = 0.1329, top cell centre H/32 below the surface
     assert u_top.max() < 0.5 * u_bagnold
     row = _results(serial)["centre surface velocity / 2D Bagnold"]
     assert row["simulated"] == pytest.approx(u_top.max() / u_bagnold, rel=1e-6)

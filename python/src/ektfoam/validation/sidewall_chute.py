@@ -581,8 +581,8 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
             one_minus_r2,
             tol["exponentialTail"],
             unit="d",
-            note=f"simulated, reference: decay length / d = {1e3 * lam:.3g} mm / d; error: 1 - R^2 of ln u "
-            f"vs depth over {npts} cells with {TAIL_RANGE[0]:g} < u/u(H) < {TAIL_RANGE[1]:g}",
+            note=f"decay length {lam / d:.3g} d ({1e3 * lam:.3g} mm), reference {lam_ref / d:.3g} d; error: "
+            f"1 - R^2 of ln u vs depth over {npts} cells with {TAIL_RANGE[0]:g} < u/u(H) < {TAIL_RANGE[1]:g}",
         )
     )
     origin = float("nan")

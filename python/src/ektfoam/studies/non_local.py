@@ -251,7 +251,16 @@ def _figures(out: Path, data: dict[str, Any], grains: dict[str, Grains]) -> None
         lw=2,
         label="threshold phi'(1 - e_w^2) = 8 mu^2 c1^2 nu_s^4 / pi^2",
     )
-    ax.plot([p["e_w"] for p in bm["checks"]], [p["phi"] for p in bm["checks"]], "wx", label="solver checks")
+    # black-edged markers: the checks lie on both sides of the threshold, on colour and on white
+    ax.plot(
+        [p["e_w"] for p in bm["checks"]],
+        [p["phi"] for p in bm["checks"]],
+        "o",
+        mfc="white",
+        mec="black",
+        ms=6,
+        label="solver checks",
+    )
     ax.set_xlabel("wall restitution e_w")
     ax.set_ylabel("specularity phi'")
     ax.set_ylim(0, 1)

@@ -138,7 +138,7 @@ def meta(base: Path) -> dict:
 
 def run_one(base: Path, work: Path, numax: float, dt: float, end: float, outer: int, correctors: int,
             ptol: float, utol: float, secondary_max: float, asymmetry_max: float, timeout: float,
-            logs: Path | None) -> dict:
+            logs: Path | None, coeffs: list[str] = ()) -> dict:
     import numpy as np
     from ektfoam.cases.read import vector_field
 
@@ -152,6 +152,11 @@ def run_one(base: Path, work: Path, numax: float, dt: float, end: float, outer: 
     text, n = re.subn(r"(\n\s*nuMax\s+)[^;]+;", rf"\g<1>{numax!r};", tp.read_text())
     if n != 1:
         raise SystemExit(f"{tp}: no nuMax entry")
+    for item in coeffs:  # extra granularMuICoeffs entries, KEY=VALUE
+        key, _, value = item.partition("=")
+        text, n = re.subn(r"(granularMuICoeffs\s*\{)", rf"\g<1>\n    {key} {value};", text)
+        if n != 1:
+            raise SystemExit(f"{tp}: no granularMuICoeffs dictionary")
     tp.write_text(text)
     (case / "system" / "controlDict").write_text(CONTROL.format(solver=SOLVER, end=steps * dt, dt=dt, steps=steps))
     (case / "system" / "fvSolution").write_text(SOLUTION.format(ptol=ptol, utol=utol, outer=outer,
@@ -243,6 +248,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--p-tol", type=float, default=1e-10, help="p_rgh/p_rghFinal tolerance")
     ap.add_argument("--u-tol", type=float, default=1e-12, help="U/UFinal tolerance (relTol 0)")
     ap.add_argument("--timeout", type=float, default=900, help="per run [s]: a longer run is killed")
+    ap.add_argument("--coeff", action="append", default=[], metavar="KEY=VALUE",
+                    help="an extra granularMuICoeffs entry (repeatable), e.g. lowIRegularisation=BarkerGray")
     ap.add_argument("--logs", type=Path, help="copy every solver log here")
     ap.add_argument("--json", type=Path, help="write the runs and the table here")
     args = ap.parse_args(argv)
@@ -274,7 +281,8 @@ def main(argv: list[str] | None = None) -> int:
                                   f"--max-steps {args.max_steps}", flush=True)
                             break
                         r = run_one(base, work, nu, dt, args.end, args.outer, nc, args.p_tol, args.u_tol,
-                                    args.secondary_max, args.asymmetry_max, args.timeout, args.logs)
+                                    args.secondary_max, args.asymmetry_max, args.timeout, args.logs,
+                                    args.coeff)
                         r["cells"] = ny
                         rows.append(r)
                         tag = {True: "stable", False: "UNSTABLE", None: "TIMEOUT"}[r["stable"]]
@@ -327,7 +335,7 @@ def main(argv: list[str] | None = None) -> int:
                                              "cases": cases, "solver": SOLVER, "end": args.end, "outer": args.outer,
                                              "secondary_max": args.secondary_max,
                                              "asymmetry_max": args.asymmetry_max, "p_tol": args.p_tol,
-                                             "u_tol": args.u_tol, "accuracy": args.accuracy, "table": table,
+                                             "u_tol": args.u_tol, "coeff": args.coeff, "accuracy": args.accuracy, "table": table,
                                              "runs": rows}, indent=1))
     finally:
         shutil.rmtree(work, ignore_errors=True)

@@ -8,10 +8,12 @@ along-slope gravity as the fvOptions body force, as in the steady tutorial), ``E
 under-relaxation, no function objects, from rest, a fixed ``deltaT`` (no adjustTimeStep) to
 ``--end`` seconds. For each ``nuMax`` and each number of pressure correctors the step is halved
 from ``--dt-max`` until ``--confirm`` steps in a row are stable and max ``U_x`` at the end
-changes by less than ``--accuracy`` between two halvings. Stability is not monotone in the step: the **largest stable step** is the largest
-one below which every step tried was stable, the smallest unstable one the smallest that failed
-(larger steps that passed are listed as ``stable_above_an_unstable_step``). The **accurate
-step** is the largest whose max ``U_x`` is within ``--accuracy`` of the finest run's.
+changes by less than ``--accuracy`` between two halvings. Stability is not monotone in the
+step: the **largest stable step** is the largest one below which every step tried was stable,
+the smallest unstable one the smallest that failed (larger steps that passed are listed as
+``stable_above_an_unstable_step``). The **accurate step** is the largest whose max ``U_x`` is
+within ``--accuracy`` of the finest run's. ``--coeff KEY=VALUE`` adds a granularMuICoeffs entry
+(``lowIRegularisation=BarkerGray``: the well-posed low-I branch).
 
 A run is **stable** when the solver ends at ``--end`` without a signal or a fatal error, the
 fields are finite, the secondary velocity (``U_y``, ``U_z``: zero in the exact solution, a
@@ -27,6 +29,7 @@ body force, which any friction only slows, so anything faster is not a flow of t
 One solver runs at a time. The execution times it records are those of a shared machine
 (the load average is recorded with them): indications, not benchmarks.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -132,14 +135,35 @@ def meta(base: Path) -> dict:
     size = dict(re.findall(r"^(\w+)\s+(\S+);", (base / "constant" / "meshSize").read_text(), re.M))
     slope = dict(re.findall(r"^(\w+)\s+(\S+);", (base / "constant" / "slope").read_text(), re.M))
     ny, W = int(size["ny"]), float(size["W"])
-    return {"ny": ny, "nz": int(size["nz"]), "W": W, "H": float(size["H"]), "dx": W / ny,
-            "theta": float(slope["theta"]), "g": float(slope["g"])}
+    return {
+        "ny": ny,
+        "nz": int(size["nz"]),
+        "W": W,
+        "H": float(size["H"]),
+        "dx": W / ny,
+        "theta": float(slope["theta"]),
+        "g": float(slope["g"]),
+    }
 
 
-def run_one(base: Path, work: Path, numax: float, dt: float, end: float, outer: int, correctors: int,
-            ptol: float, utol: float, secondary_max: float, asymmetry_max: float, timeout: float,
-            logs: Path | None, coeffs: list[str] = ()) -> dict:
+def run_one(
+    base: Path,
+    work: Path,
+    numax: float,
+    dt: float,
+    end: float,
+    outer: int,
+    correctors: int,
+    ptol: float,
+    utol: float,
+    secondary_max: float,
+    asymmetry_max: float,
+    timeout: float,
+    logs: Path | None,
+    coeffs: list[str] = (),
+) -> dict:
     import numpy as np
+
     from ektfoam.cases.read import vector_field
 
     m = meta(base)
@@ -159,8 +183,9 @@ def run_one(base: Path, work: Path, numax: float, dt: float, end: float, outer: 
             raise SystemExit(f"{tp}: no granularMuICoeffs dictionary")
     tp.write_text(text)
     (case / "system" / "controlDict").write_text(CONTROL.format(solver=SOLVER, end=steps * dt, dt=dt, steps=steps))
-    (case / "system" / "fvSolution").write_text(SOLUTION.format(ptol=ptol, utol=utol, outer=outer,
-                                                                correctors=correctors))
+    (case / "system" / "fvSolution").write_text(
+        SOLUTION.format(ptol=ptol, utol=utol, outer=outer, correctors=correctors)
+    )
     load0 = os.getloadavg()[0]
     t0 = time.time()
     with open(case / f"log.{SOLVER}", "w") as log:
@@ -179,23 +204,33 @@ def run_one(base: Path, work: Path, numax: float, dt: float, end: float, outer: 
     times = re.findall(r"^Time = (\S+)", text, flags=re.M)
     exec_times = re.findall(r"^ExecutionTime = (\S+) s", text, flags=re.M)
     cos = [float(x) for x in re.findall(r"^Courant Number mean: \S+ max: (\S+)", text, flags=re.M)]
-    out: dict = {"nuMax": numax, "dt": dt, "steps": steps, "nCorrectors": correctors, "nOuterCorrectors": outer,
-                 "rc": rc, "last_time": float(times[-1]) if times else 0.0,
-                 "execution_time_s": float(exec_times[-1]) if exec_times else None, "wall_s": round(wall, 1),
-                 "load_avg_1min": [round(load0, 2), round(os.getloadavg()[0], 2)],
-                 "max_courant": max(cos) if cos else None}
+    out: dict = {
+        "nuMax": numax,
+        "dt": dt,
+        "steps": steps,
+        "nCorrectors": correctors,
+        "nOuterCorrectors": outer,
+        "rc": rc,
+        "last_time": float(times[-1]) if times else 0.0,
+        "execution_time_s": float(exec_times[-1]) if exec_times else None,
+        "wall_s": round(wall, 1),
+        "load_avg_1min": [round(load0, 2), round(os.getloadavg()[0], 2)],
+        "max_courant": max(cos) if cos else None,
+    }
     u_free = m["g"] * math.sin(math.radians(m["theta"])) * steps * dt
     if rc is None:
         out.update(stable=None, reason=f"timeout after {timeout:g} s at t = {out['last_time']:g} s")
     elif "sigFpe" in text or rc < 0:
         out.update(stable=False, reason=f"signal (rc {rc}) at t = {out['last_time']:g} s")
     elif rc != 0 or "FOAM FATAL" in text:
-        after = text[text.find("FOAM FATAL"):].splitlines()[1:]
+        after = text[text.find("FOAM FATAL") :].splitlines()[1:]
         line = next((ln.strip() for ln in after if ln.strip()), "")
         out.update(stable=False, reason=f"fatal error at t = {out['last_time']:g} s: {line[:100]}")
     else:
-        last = max((p for p in case.iterdir() if p.is_dir() and re.fullmatch(r"[0-9.e+-]+", p.name)),
-                   key=lambda p: float(p.name))
+        last = max(
+            (p for p in case.iterdir() if p.is_dir() and re.fullmatch(r"[0-9.e+-]+", p.name)),
+            key=lambda p: float(p.name),
+        )
         try:
             U = vector_field(case, last.name, "U")
             finite = bool(np.isfinite(U).all())
@@ -210,8 +245,13 @@ def run_one(base: Path, work: Path, numax: float, dt: float, end: float, outer: 
             # mirror symmetry about mid-gap: cells are ordered x fastest, then y, then z
             u3 = U[0].reshape(m["nz"], m["ny"])
             asym = float(np.abs(u3 - u3[:, ::-1]).max() / max(ux, 1e-300))
-            out.update(last_time=float(last.name), ux_max=ux, secondary_ratio=sec / max(ux, 1e-300),
-                       asymmetry=asym, u_free_fall=u_free)
+            out.update(
+                last_time=float(last.name),
+                ux_max=ux,
+                secondary_ratio=sec / max(ux, 1e-300),
+                asymmetry=asym,
+                u_free_fall=u_free,
+            )
             if sec > secondary_max * ux:
                 out.update(stable=False, reason=f"|U_y|,|U_z| {sec:.3g} m/s > {secondary_max:g} max|U_x|")
             elif asym > asymmetry_max:
@@ -225,10 +265,12 @@ def run_one(base: Path, work: Path, numax: float, dt: float, end: float, outer: 
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    ap.add_argument("--cells", type=int, nargs="+", default=[16],
-                    help="cells across the gap (cubic cells, nz = cells H/W)")
+    ap = argparse.ArgumentParser(
+        description=__doc__.split("\n\n")[0], formatter_class=argparse.ArgumentDefaultsHelpFormatter
+    )
+    ap.add_argument(
+        "--cells", type=int, nargs="+", default=[16], help="cells across the gap (cubic cells, nz = cells H/W)"
+    )
     ap.add_argument("--numax", type=float, nargs="+", default=[1.0, 0.1, 0.01], help="viscosity caps [m2/s]")
     ap.add_argument("--correctors", type=int, nargs="+", default=[4, 2], help="PIMPLE nCorrectors to try")
     ap.add_argument("--outer", type=int, default=1, help="PIMPLE nOuterCorrectors")
@@ -236,20 +278,34 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--dt-max", type=float, default=1.25e-2, help="first (largest) step [s]; then halved")
     ap.add_argument("--dt-min", type=float, default=1e-7, help="give up below this step [s]")
     ap.add_argument("--confirm", type=int, default=2, help="stop after this many stable steps in a row")
-    ap.add_argument("--accuracy", type=float, default=0.01,
-                    help="keep halving until max U_x at the end changes by less than this fraction between two "
-                         "halvings (0: stop at --confirm stable steps); the accurate step is the largest within it "
-                         "of the finest run")
+    ap.add_argument(
+        "--accuracy",
+        type=float,
+        default=0.01,
+        help="keep halving until max U_x at the end changes by less than this fraction between two "
+        "halvings (0: stop at --confirm stable steps); the accurate step is the largest within it "
+        "of the finest run",
+    )
     ap.add_argument("--max-steps", type=int, default=40000, help="skip a run with more steps")
-    ap.add_argument("--secondary-max", type=float, default=1e-3,
-                    help="largest max(|U_y|,|U_z|) / max|U_x| of a stable run")
-    ap.add_argument("--asymmetry-max", type=float, default=1e-3,
-                    help="largest max|U_x(y) - U_x(W - y)| / max|U_x| of a stable run (the exact flow is symmetric)")
+    ap.add_argument(
+        "--secondary-max", type=float, default=1e-3, help="largest max(|U_y|,|U_z|) / max|U_x| of a stable run"
+    )
+    ap.add_argument(
+        "--asymmetry-max",
+        type=float,
+        default=1e-3,
+        help="largest max|U_x(y) - U_x(W - y)| / max|U_x| of a stable run (the exact flow is symmetric)",
+    )
     ap.add_argument("--p-tol", type=float, default=1e-10, help="p_rgh/p_rghFinal tolerance")
     ap.add_argument("--u-tol", type=float, default=1e-12, help="U/UFinal tolerance (relTol 0)")
     ap.add_argument("--timeout", type=float, default=900, help="per run [s]: a longer run is killed")
-    ap.add_argument("--coeff", action="append", default=[], metavar="KEY=VALUE",
-                    help="an extra granularMuICoeffs entry (repeatable), e.g. lowIRegularisation=BarkerGray")
+    ap.add_argument(
+        "--coeff",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="an extra granularMuICoeffs entry (repeatable), e.g. lowIRegularisation=BarkerGray",
+    )
     ap.add_argument("--logs", type=Path, help="copy every solver log here")
     ap.add_argument("--json", type=Path, help="write the runs and the table here")
     args = ap.parse_args(argv)
@@ -264,8 +320,11 @@ def main(argv: list[str] | None = None) -> int:
             m = meta(base)
             cases[ny] = m
             dx = m["dx"]
-            print(f"sidewallChute {m['ny']} x {m['nz']} cells, dx = {dx:.4g} m, {SOLVER}, end {args.end:g} s, "
-                  f"nOuterCorrectors {args.outer}", flush=True)
+            print(
+                f"sidewallChute {m['ny']} x {m['nz']} cells, dx = {dx:.4g} m, {SOLVER}, end {args.end:g} s, "
+                f"nOuterCorrectors {args.outer}",
+                flush=True,
+            )
             for nc in args.correctors:
                 accuracy = args.accuracy or None
                 for nu in args.numax:
@@ -277,19 +336,44 @@ def main(argv: list[str] | None = None) -> int:
                     while dt >= args.dt_min:
                         steps = round(args.end / dt)
                         if steps > args.max_steps:
-                            print(f"  nuMax {nu:<5g} nCorr {nc}  dt {dt:9.3g} s  skipped: {steps} steps > "
-                                  f"--max-steps {args.max_steps}", flush=True)
+                            print(
+                                f"  nuMax {nu:<5g} nCorr {nc}  dt {dt:9.3g} s  skipped: {steps} steps > "
+                                f"--max-steps {args.max_steps}",
+                                flush=True,
+                            )
                             break
-                        r = run_one(base, work, nu, dt, args.end, args.outer, nc, args.p_tol, args.u_tol,
-                                    args.secondary_max, args.asymmetry_max, args.timeout, args.logs,
-                                    args.coeff)
+                        r = run_one(
+                            base,
+                            work,
+                            nu,
+                            dt,
+                            args.end,
+                            args.outer,
+                            nc,
+                            args.p_tol,
+                            args.u_tol,
+                            args.secondary_max,
+                            args.asymmetry_max,
+                            args.timeout,
+                            args.logs,
+                            args.coeff,
+                        )
                         r["cells"] = ny
                         rows.append(r)
                         tag = {True: "stable", False: "UNSTABLE", None: "TIMEOUT"}[r["stable"]]
-                        extra = (f"  max Ux {r['ux_max']:.4g} m/s  sec/Ux {r['secondary_ratio']:.2g}  "
-                                 f"asym {r['asymmetry']:.2g}  Co {r['max_courant']:.2g}") if "ux_max" in r else ""
-                        print(f"  nuMax {nu:<5g} nCorr {nc}  dt {dt:9.3g} s  {tag:8s} {r['reason']}{extra}  "
-                              f"[{r['execution_time_s']} s CPU, load {r['load_avg_1min'][0]}]", flush=True)
+                        extra = (
+                            (
+                                f"  max Ux {r['ux_max']:.4g} m/s  sec/Ux {r['secondary_ratio']:.2g}  "
+                                f"asym {r['asymmetry']:.2g}  Co {r['max_courant']:.2g}"
+                            )
+                            if "ux_max" in r
+                            else ""
+                        )
+                        print(
+                            f"  nuMax {nu:<5g} nCorr {nc}  dt {dt:9.3g} s  {tag:8s} {r['reason']}{extra}  "
+                            f"[{r['execution_time_s']} s CPU, load {r['load_avg_1min'][0]}]",
+                            flush=True,
+                        )
                         if r["stable"] is None:
                             break
                         if r["stable"]:
@@ -309,34 +393,66 @@ def main(argv: list[str] | None = None) -> int:
                     # the largest step below which every step tried was stable
                     largest = chain[0]["dt"] if len(chain) >= args.confirm else None
                     est = dx * dx / (2 * nu)
-                    row = {"cells": ny, "nuMax": nu, "nCorrectors": nc, "dx": dx, "explicit_dx2_over_2nu": est,
-                           "largest_stable_dt": largest, "smallest_unstable_dt": unstable,
-                           "stable_above_an_unstable_step": stable_above,
-                           "no_instability_up_to_dt_max": largest == args.dt_max and unstable is None,
-                           "ratio": largest / est if largest else None}
+                    row = {
+                        "cells": ny,
+                        "nuMax": nu,
+                        "nCorrectors": nc,
+                        "dx": dx,
+                        "explicit_dx2_over_2nu": est,
+                        "largest_stable_dt": largest,
+                        "smallest_unstable_dt": unstable,
+                        "stable_above_an_unstable_step": stable_above,
+                        "no_instability_up_to_dt_max": largest == args.dt_max and unstable is None,
+                        "ratio": largest / est if largest else None,
+                    }
                     if accuracy is not None and converged:
                         fine = chain[-1]
-                        acc = max(c["dt"] for c in chain if abs(c["ux_max"] - fine["ux_max"]) < accuracy * fine["ux_max"])
-                        row.update(accurate_dt=acc, accurate_ratio=acc / est, accuracy=accuracy,
-                                   finest_dt=fine["dt"], finest_ux_max=fine["ux_max"])
+                        tol = accuracy * fine["ux_max"]
+                        acc = max(c["dt"] for c in chain if abs(c["ux_max"] - fine["ux_max"]) < tol)
+                        row.update(
+                            accurate_dt=acc,
+                            accurate_ratio=acc / est,
+                            accuracy=accuracy,
+                            finest_dt=fine["dt"],
+                            finest_ux_max=fine["ux_max"],
+                        )
                     table.append(row)
         print()
-        print(f"{'cells':>5s} {'nuMax':>6s} {'nCorr':>5s} {'dx [m]':>9s} {'dx2/(2nuMax)':>13s} {'largest stable':>15s} "
-              f"{'smallest unst.':>15s} {'ratio':>8s} {'accurate dt':>12s} {'ratio':>8s}")
+        print(
+            f"{'cells':>5s} {'nuMax':>6s} {'nCorr':>5s} {'dx [m]':>9s} {'dx2/(2nuMax)':>13s} {'largest stable':>15s} "
+            f"{'smallest unst.':>15s} {'ratio':>8s} {'accurate dt':>12s} {'ratio':>8s}"
+        )
         for t in table:
             f = lambda v, fmt="{:.3g}": fmt.format(v) if v else "-"  # noqa: E731
             ge = ">=" if t["no_instability_up_to_dt_max"] else ""
-            print(f"{t['cells']:5d} {t['nuMax']:6g} {t['nCorrectors']:5d} {t['dx']:9.4g} {t['explicit_dx2_over_2nu']:13.3g} "
-                  f"{ge + f(t['largest_stable_dt']):>15s} {f(t['smallest_unstable_dt']):>15s} "
-                  f"{ge + f(t['ratio']):>8s} {f(t.get('accurate_dt')):>12s} {f(t.get('accurate_ratio')):>8s}")
+            print(
+                f"{t['cells']:5d} {t['nuMax']:6g} {t['nCorrectors']:5d} {t['dx']:9.4g} "
+                f"{t['explicit_dx2_over_2nu']:13.3g} "
+                f"{ge + f(t['largest_stable_dt']):>15s} {f(t['smallest_unstable_dt']):>15s} "
+                f"{ge + f(t['ratio']):>8s} {f(t.get('accurate_dt')):>12s} {f(t.get('accurate_ratio')):>8s}"
+            )
         if args.json:
             args.json.parent.mkdir(parents=True, exist_ok=True)
-            args.json.write_text(json.dumps({"command": " ".join([Path(sys.argv[0]).name, *sys.argv[1:]]),
-                                             "cases": cases, "solver": SOLVER, "end": args.end, "outer": args.outer,
-                                             "secondary_max": args.secondary_max,
-                                             "asymmetry_max": args.asymmetry_max, "p_tol": args.p_tol,
-                                             "u_tol": args.u_tol, "coeff": args.coeff, "accuracy": args.accuracy, "table": table,
-                                             "runs": rows}, indent=1))
+            args.json.write_text(
+                json.dumps(
+                    {
+                        "command": " ".join([Path(sys.argv[0]).name, *sys.argv[1:]]),
+                        "cases": cases,
+                        "solver": SOLVER,
+                        "end": args.end,
+                        "outer": args.outer,
+                        "secondary_max": args.secondary_max,
+                        "asymmetry_max": args.asymmetry_max,
+                        "p_tol": args.p_tol,
+                        "u_tol": args.u_tol,
+                        "coeff": args.coeff,
+                        "accuracy": args.accuracy,
+                        "table": table,
+                        "runs": rows,
+                    },
+                    indent=1,
+                )
+            )
     finally:
         shutil.rmtree(work, ignore_errors=True)
     return 0

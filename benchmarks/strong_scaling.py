@@ -323,12 +323,16 @@ def figure(results: dict, path: Path) -> None:
     cells = [r["cells"] for r in results["strong"]]
     sp = [statistics.median(r["serial"]) / statistics.median(r["parallel"]) for r in results["strong"]]
     pair = [statistics.median(r["serial"]) / statistics.mean(r["pair"]) * 2 for r in results["strong"]]
-    ax.plot(cells, sp, "o-", label="speed-up on 2 processes (strong)")
-    ax.plot(cells, pair, "s--", label="throughput of two serial runs at once / one")
+    loop = [statistics.median(r["loop_serial"]) / statistics.median(r["loop_parallel"]) for r in results["strong"]]
+    ax.plot(cells, sp, "o-", label="speed-up on 2 processes, whole run")
+    ax.plot(cells, loop, "^-", label="speed-up on 2 processes, time loop only")
+    ax.plot(cells, pair, "s--", label="two serial runs at once: throughput / one run (bandwidth bound)")
     ax.axhline(2, color="0.6", lw=0.8)
     ax.axhline(1.7, color="0.6", lw=0.8, ls=":")
+    ax.text(cells[0], 1.72, "target 1.7", fontsize=7, color="0.4")
+    ax.text(cells[0], 2.02, "ideal 2", fontsize=7, color="0.4")
     ax.set(xscale="log", xlabel="cells", ylabel="ratio", ylim=(0, 2.2), title="1 -> 2 processes")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=120)

@@ -26,6 +26,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "figures": ("ektfoam.figures", "PNG figures of the seed theory's curves (Figs. 2-8)"),
     "table": ("ektfoam.tables.command", "write a certified mu(I), nu(I) lookup table for the C++ model"),
     "validate": ("ektfoam.validation.command", "validate a finished tutorial case against theory"),
+    "rest": (
+        "ektfoam.validation.deposit_rest",
+        "is a finished collapse at rest? kinetic energy, interior speed, pressure against the weight above",
+    ),
     "sweep": ("ektfoam.studies.sweep", "numerical rheometer: run a plane-shear case at many wall speeds"),
     "collapse-sweep": (
         "ektfoam.studies.collapse_sweep",

@@ -24,8 +24,13 @@ Checks (tolerances from ``system/ektValidation``):
 ==============  ==============================================================================
 ``runoutBand``  ``(L - L0)/L0`` inside ``[(1 - b) min, (1 + b) max]`` of the two fits
 ``heightBand``  ``H/L0`` within the fraction ``b`` of Lube's fit
-``arrest``      volume fraction of the deposit displaced over the last 20 % of the run,
-                ``sum |h(t_end) - h(t_0.8)| dx / sum h dx``
+``arrest``      volume fraction of the deposit displaced over the last ``arrestWindow`` of the
+                run, ``sum |h(t_end) - h(t_start)| dx / sum h dx``
+``rest*``       over the last ``restWindow``: kinetic energy / peak (``restEnergy``), interior
+                median speed / sqrt(g H0) (``restSpeed``), no deep cell with ``p <= 0``, the
+                depth-averaged vertical stress of each column within ``restWeight`` of
+                ``rho g h/2`` (:mod:`.deposit_rest`)
+``steady``      relative change of the runout and the height over the last ``restWindow``
 ``mass``        relative change of the granular volume (log: ``volIntegrate(alpha)``)
 (domain)        the front stays two cells away from the far wall
 ==============  ==============================================================================
@@ -69,13 +74,27 @@ __all__ = [
     "volume_history",
     "solver_log",
     "arrest_check",
+    "steady_check",
+    "rest_checks",
     "wall_check",
     "validate",
     "plot_deposit",
 ]
 
-#: default tolerances (``system/ektValidation`` overrides)
-DEFAULTS: dict[str, float] = {"runoutBand": 0.25, "heightBand": 0.25, "arrest": 0.01, "mass": 0.01}
+#: default tolerances (``system/ektValidation`` overrides); the rest and steady checks (issue 22)
+#: cover the last ``restWindow`` of the run
+DEFAULTS: dict[str, float] = {
+    "runoutBand": 0.25,
+    "heightBand": 0.25,
+    "arrest": 0.01,
+    "arrestWindow": 0.2,
+    "mass": 0.01,
+    "restWindow": 0.5,
+    "restEnergy": 1e-6,
+    "restSpeed": 1e-5,
+    "restWeight": 0.15,
+    "steady": 0.01,
+}
 
 PHASE = "alpha.granular"
 
@@ -420,21 +439,28 @@ def runout_check(a: float, runout: float, band: float) -> Check:
     )
 
 
-def arrest_check(dep: Deposit, tolerance: float) -> Check:
-    """Volume fraction of the deposit displaced over the last 20 % of the run,
-    ``sum |h(t_end) - h(t_0.8)| measure / sum h(t_end) measure`` (:meth:`Deposit.measure`:
+def _window_start(t: np.ndarray, window: float) -> int:
+    """Index of the first written time in the last ``window`` fraction of the run."""
+    if not (0 < window <= 1):
+        raise ValueError(f"window {window:g} must lie in (0, 1]")
+    late = t >= t[0] + (1 - window) * (t[-1] - t[0]) - 1e-12 * max(abs(t[-1]), 1.0)
+    return int(np.nonzero(late)[0][0])
+
+
+def arrest_check(dep: Deposit, tolerance: float, window: float = 0.2) -> Check:
+    """Volume fraction of the deposit displaced over the last ``window`` of the run,
+    ``sum |h(t_end) - h(t_start)| measure / sum h(t_end) measure`` (:meth:`Deposit.measure`:
     ``dx`` planar, ``2 pi r dr`` axisymmetric)."""
     col = dep.column
     t = dep.times
-    late = t >= t[0] + 0.8 * (t[-1] - t[0])
-    i0 = int(np.nonzero(late)[0][0])
+    i0 = _window_start(t, window)
     moved = float(abs(dep.front[-1] - dep.front[i0]) / col.L0)
     w = dep.measure()
     change = float(np.sum(np.abs(dep.profiles[-1] - dep.profiles[i0]) * w) / np.sum(dep.profiles[-1] * w))
     measure = "2 pi r dr" if col.geometry == "axisymmetric" else "dx"
     length = "R0" if col.geometry == "axisymmetric" else "L0"
     return Check(
-        "deposit change, last 20 %",
+        f"deposit change, last {100 * window:.3g} %",
         change,
         0.0,
         change,
@@ -442,6 +468,43 @@ def arrest_check(dep: Deposit, tolerance: float) -> Check:
         note=f"sum |h(t_end) - h({t[i0]:.4g} s)| {measure} / volume: the deposit has stopped "
         f"(front moved {moved:.3g} {length} meanwhile; the thin tip erodes by VOF smearing)",
     )
+
+
+def steady_check(dep: Deposit, tolerance: float, window: float) -> Check:
+    """The answer does not change over the last ``window`` of the run: the larger relative change
+    of the runout ``L - L0`` and of the height ``H`` between its first written time and the end."""
+    t = dep.times
+    i0 = _window_start(t, window)
+    L0 = dep.column.L0
+    runout = abs((dep.front[-1] - dep.front[i0]) / (dep.front[-1] - L0)) if dep.front[-1] > L0 else math.inf
+    height = abs(dep.height[-1] / dep.height[i0] - 1)
+    return Check(
+        "runout and height change, last " + f"{100 * window:.3g} %",
+        max(runout, height),
+        0.0,
+        max(runout, height),
+        tolerance,
+        note=f"between t = {t[i0] / dep.column.time_scale:.3g} and {t[-1] / dep.column.time_scale:.3g} sqrt(H0/g): "
+        f"runout {100 * runout:.3g} %, height {100 * height:.3g} %",
+    )
+
+
+def rest_checks(case: Path, dep: Deposit, tol: dict[str, float], outdir: Path) -> list[Check]:
+    """The deposit at rest and the weight of its grains carried (:mod:`.deposit_rest`), the answer
+    steady (:func:`steady_check`), over the last ``restWindow`` of the run; draws ``rest.png``."""
+    from . import deposit_rest as rest
+
+    hist = rest.rest_history(case)
+    checks = rest.rest_checks(
+        hist,
+        window=tol["restWindow"],
+        energy=tol["restEnergy"],
+        speed=tol["restSpeed"],
+        weight=tol["restWeight"],
+        mu_s=rest.static_friction(case),
+    )
+    rest.plot_rest([(case.name, hist)], outdir / "rest.png")
+    return [*checks, steady_check(dep, tol["steady"], tol["restWindow"])]
 
 
 def wall_check(dep: Deposit) -> Check:
@@ -478,7 +541,8 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
             note="Lube et al. 2005 fit; H = max of the thickness sum(alpha dy)",
         )
     )
-    checks += [arrest_check(dep, tol["arrest"]), wall_check(dep)]
+    checks += [arrest_check(dep, tol["arrest"], tol["arrestWindow"]), wall_check(dep)]
+    checks += rest_checks(case, dep, tol, outdir)
     _tv, V = volume_history(solver_log(case))
     V0 = col.L0 * col.H0 * col.dx
     dm = float(abs(V[-1] / V0 - 1))

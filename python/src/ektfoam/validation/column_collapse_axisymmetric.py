@@ -60,7 +60,7 @@ __all__ = [
 ]
 
 #: default tolerances (``system/ektValidation`` overrides)
-DEFAULTS: dict[str, float] = {"runoutBand": 0.25, "heightBand": 0.4, "arrest": 0.02, "mass": 0.01}
+DEFAULTS: dict[str, float] = {**cc.DEFAULTS, "runoutBand": 0.25, "heightBand": 0.4, "arrest": 0.02, "mass": 0.01}
 
 
 def runout_lube2004(a: float) -> float:
@@ -145,8 +145,9 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
             tol["heightBand"],
             extra="H = max of the thickness sum(alpha dy)",
         ),
-        cc.arrest_check(dep, tol["arrest"]),
+        cc.arrest_check(dep, tol["arrest"], tol["arrestWindow"]),
         cc.wall_check(dep),
+        *cc.rest_checks(case, dep, tol, outdir),
     ]
     _tv, V = cc.volume_history(cc.solver_log(case))
     V0 = wedge_volume(col)

@@ -13,8 +13,16 @@ phase's bulk density and ``g = |g|``:
   against it in the cells deeper than ``deep_cells`` cells of grains (default 2): the count
   with ``p <= 0``, the minimum and the median of ``p / p_lith``;
 - per deposit column (thickness ``h = sum alpha dy >= column_cells`` cells), the
-  **depth-averaged pressure** ``sum alpha p dy / h`` against ``rho g h / 2``, the mean of a
-  lithostatic column (exact on a column of full cells with ``p`` at the cell centres).
+  **depth-averaged pressure** ``sum alpha p dy / h`` and **vertical normal stress**
+  ``sigma_yy = p - tau_yy`` (compression positive; ``tau_yy = 2 rho nu dv/dy``, ``nu`` the
+  granular phase's viscosity field, ``nu1`` or ``nu2``) against ``rho g h / 2``, the mean of a
+  lithostatic column (exact on a column of full cells with the stress at the cell centres).
+
+Why both: the weight of the grains above is carried by the vertical stress. The pressure is the
+mean normal stress, ``p = sigma_yy (1 + K) / 2`` in plane strain with principal axes along x and
+y, ``K = sigma_xx / sigma_yy``; a frictional heap at rest is not hydrostatic (``K != 1``): under
+the summit of a deposit at yield (Rankine's active state, ``|tau|/p = mu_s``),
+``K = (1 - mu_s)/(1 + mu_s)`` and ``p / sigma_yy = 1 / (1 + mu_s)`` (docs/rest.md).
 
 The validations of the collapses (:mod:`.column_collapse`, :mod:`.column_collapse_axisymmetric`)
 check these over the last part of the run (:func:`rest_checks`); ``ektfoam rest CASE`` prints
@@ -43,6 +51,8 @@ __all__ = [
     "rest_checks",
     "plot_rest",
     "format_history",
+    "static_friction",
+    "granular_viscosity_field",
 ]
 
 PHASE = "alpha.granular"
@@ -64,8 +74,13 @@ class RestState:
     columns: int  #: deposit columns (h >= column_cells cells)
     column_p_error: float  #: max over deposit columns of |mean p / (rho g h / 2) - 1| [-]
     column_p_ratio_range: tuple[float, float]  #: (min, max) of mean p / (rho g h / 2) [-]
+    column_s_error: float  #: max over deposit columns of |mean sigma_yy / (rho g h / 2) - 1| [-]
+    column_s_ratio_range: tuple[float, float]  #: (min, max) of mean sigma_yy / (rho g h / 2) [-]
+    summit_p_over_s: float  #: mean p / mean sigma_yy of the column at x = 0 (summit, axis) [-]
+    air_max_speed: float  #: max |U| over the cells alpha < 0.01 [m/s]
     x: np.ndarray = field(repr=False)  #: centres of the deposit columns [m]
     column_p_ratio: np.ndarray = field(repr=False)  #: mean p / (rho g h / 2) per deposit column
+    column_s_ratio: np.ndarray = field(repr=False)  #: mean sigma_yy / (rho g h / 2) per deposit column
 
 
 @dataclass
@@ -76,6 +91,7 @@ class RestHistory:
     states: list[RestState]
     velocity_scale: float  #: sqrt(g H0) [m/s]
     time_scale: float  #: sqrt(H0/g) [s]
+    axisymmetric: bool = False
 
     def array(self, name: str) -> np.ndarray:
         """One attribute of every state, as an array in time order."""
@@ -98,6 +114,29 @@ def granular_density(case: str | Path, phase: str = "granular") -> float:
     if not isinstance(sub, dict) or "rho" not in sub:
         raise ValueError(f"{path}: no {phase}/rho (the bulk density of the granular phase)")
     return as_float(sub["rho"], f"{path}: {phase}/rho")
+
+
+def static_friction(case: str | Path, phase: str = "granular") -> float | None:
+    """mu_s of the case's law (EKT* and JopForterrePouliquen), else None (the Rankine note is left out)."""
+    from .inclined_plane import reference_law
+
+    path = Path(case) / "constant" / "transportProperties"
+    try:
+        law = reference_law(dictionary(path).get(phase, {}), str(path))
+    except ValueError:
+        return None
+    mu_s = getattr(law, "mu_s", None)
+    return float(mu_s) if mu_s is not None else None
+
+
+def granular_viscosity_field(case: str | Path, phase: str = "granular") -> str:
+    """The name interFoam gives the granular phase's viscosity: ``nu1`` or ``nu2`` after its place
+    in ``phases (...)`` of ``constant/transportProperties``."""
+    path = Path(case) / "constant" / "transportProperties"
+    phases = [str(x) for x in dictionary(path).get("phases", [])]
+    if phase not in phases:
+        raise ValueError(f"{path}: phases {phases} has no {phase!r}")
+    return f"nu{phases.index(phase) + 1}"
 
 
 def gravity(case: str | Path) -> np.ndarray:
@@ -134,11 +173,15 @@ def rest_state(
     g: float | None = None,
     axisymmetric: bool = False,
     alpha_interior: float = 0.99,
+    deposit_alpha: float = 0.5,
     deep_cells: float = 2.0,
     column_cells: float = 2.0,
+    nu_field: str | None = None,
 ) -> RestState:
-    """The deposit's motion and pressure at ``time`` (module docstring).
+    """The deposit's motion and stress at ``time`` (module docstring).
 
+    The kinetic energy counts the deposit's cells, ``alpha >= deposit_alpha``: traces of grains
+    carried by the air (``alpha`` of 1e-3 in cells where the air moves) are not the deposit.
     ``axisymmetric`` weights volumes by the ring ``2 pi r dr dy`` (wedge meshes about x = 0).
     """
     case = Path(case)
@@ -150,13 +193,16 @@ def rest_state(
     alpha = np.clip(scalar_field(case, time, PHASE, n), 0.0, 1.0)
     U = vector_field(case, time, "U", n)
     p = scalar_field(case, time, "p", n)
+    nu = scalar_field(case, time, nu_field or granular_viscosity_field(case), n)
     xs, ix, ys, iy = _grid(C)
     dx = np.diff(_edges(xs))
     dy = np.diff(_edges(ys))
     ring = 2 * np.pi * xs * dx if axisymmetric else dx
     dV = ring[ix] * dy[iy]
     speed2 = np.einsum("ij,ij->j", U, U)
-    energy = float(np.sum(0.5 * rho * alpha * speed2 * dV))
+    body = alpha >= deposit_alpha
+    energy = float(np.sum((0.5 * rho * alpha * speed2 * dV)[body]))
+    air = alpha < 0.01
 
     interior = alpha > alpha_interior
     speed = np.sqrt(speed2[interior])
@@ -171,12 +217,21 @@ def rest_state(
     deep = interior & (overburden > deep_cells * h_cell)
     ratio = p[deep] / p_lith[deep]
 
-    pgrid = np.zeros_like(grid)
-    pgrid[ix, iy] = p
+    def on_grid(values: np.ndarray) -> np.ndarray:
+        out = np.zeros_like(grid)
+        out[ix, iy] = values
+        return out
+
+    pgrid = on_grid(p)
+    # tau_yy = 2 rho nu dv/dy of the granular phase (central differences on the grid)
+    sgrid = pgrid - 2 * rho * on_grid(nu) * np.gradient(on_grid(U[1]), ys, axis=1)
     h = grid.sum(axis=1)
     cols = h >= column_cells * h_cell
+    weight = 0.5 * rho * g * h[cols]
     mean_p = (grid * pgrid).sum(axis=1)[cols] / h[cols]
-    col_ratio = mean_p / (0.5 * rho * g * h[cols])
+    mean_s = (grid * sgrid).sum(axis=1)[cols] / h[cols]
+    col_ratio = mean_p / weight
+    s_ratio = mean_s / weight
     return RestState(
         time=float(time),
         kinetic_energy=energy,
@@ -189,10 +244,19 @@ def rest_state(
         deep_p_ratio=float(np.median(ratio)) if ratio.size else math.nan,
         columns=int(cols.sum()),
         column_p_error=float(np.max(np.abs(col_ratio - 1))) if col_ratio.size else math.nan,
-        column_p_ratio_range=(float(col_ratio.min()), float(col_ratio.max())) if col_ratio.size else (math.nan,) * 2,
+        column_p_ratio_range=_range(col_ratio),
+        column_s_error=float(np.max(np.abs(s_ratio - 1))) if s_ratio.size else math.nan,
+        column_s_ratio_range=_range(s_ratio),
+        summit_p_over_s=float(mean_p[0] / mean_s[0]) if cols.size and cols[0] else math.nan,
+        air_max_speed=float(np.sqrt(speed2[air].max())) if air.any() else math.nan,
         x=xs[cols],
         column_p_ratio=col_ratio,
+        column_s_ratio=s_ratio,
     )
+
+
+def _range(v: np.ndarray) -> tuple[float, float]:
+    return (float(v.min()), float(v.max())) if v.size else (math.nan, math.nan)
 
 
 def rest_history(case: str | Path, *, axisymmetric: bool | None = None, **options: float) -> RestHistory:
@@ -214,7 +278,7 @@ def rest_history(case: str | Path, *, axisymmetric: bool | None = None, **option
         states.append(rest_state(case, t.name, C=C, rho=rho, g=g, axisymmetric=axis, **options))
     if len(states) < 2:
         raise FileNotFoundError(f"{case}: fewer than two written times with {PHASE}, U and p; run the solver")
-    return RestHistory(case, states, math.sqrt(g * col.H0), col.time_scale)
+    return RestHistory(case, states, math.sqrt(g * col.H0), col.time_scale, axis)
 
 
 def rest_checks(
@@ -223,15 +287,20 @@ def rest_checks(
     window: float = 0.5,
     energy: float = 1e-6,
     speed: float = 1e-5,
-    pressure: float = 0.15,
+    weight: float = 0.15,
+    mu_s: float | None = None,
 ) -> list[Check]:
-    """The deposit at rest over the last ``window`` of the run, and its pressure lithostatic.
+    """The deposit at rest over the last ``window`` of the run, and the weight of its grains carried.
 
     - kinetic energy: its maximum over the window, / its peak over the run, <= ``energy``;
     - interior median speed: its maximum over the window, / sqrt(g H0), <= ``speed``;
     - deep cells with ``p <= 0``: none, at every written time of the window;
-    - column pressure: max over the window and the deposit columns of
-      ``|mean p / (rho g h/2) - 1|`` <= ``pressure``.
+    - column vertical stress: max over the window and the deposit columns of
+      ``|mean sigma_yy / (rho g h/2) - 1|`` <= ``weight``.
+
+    The note of the last check gives the pressure of the same columns, ``mean p / (rho g h/2)``,
+    and ``p / sigma_yy`` under the summit beside Rankine's active value ``1 / (1 + c mu_s)``
+    (``c = 1`` plane strain, ``2/sqrt(3)`` on the axis of revolution) when ``mu_s`` is given.
     """
     E = hist.array("kinetic_energy")
     late = hist.late(window)
@@ -242,9 +311,22 @@ def rest_checks(
     v_ratio = float(np.nanmax(med) / hist.velocity_scale) if np.isfinite(med).any() else math.nan
     bad = hist.array("deep_nonpositive")[late]
     pmin = float(np.nanmin(hist.array("deep_p_min")[late]))
-    perr = hist.array("column_p_error")[late]
-    worst = int(np.nanargmax(perr)) if np.isfinite(perr).any() else 0
-    lo, hi = hist.states[int(np.nonzero(late)[0][worst])].column_p_ratio_range
+    serr = hist.array("column_s_error")[late]
+    worst = hist.states[int(np.nonzero(late)[0][int(np.nanargmax(serr))])] if np.isfinite(serr).any() else None
+    air = float(np.nanmax(hist.array("air_max_speed")[late]))
+    if worst is None:
+        stress_note = "no deposit column"
+    else:
+        lo, hi = worst.column_s_ratio_range
+        plo, phi = worst.column_p_ratio_range
+        stress_note = (
+            f"sigma_yy = p - 2 rho nu dv/dy, depth-averaged over each column (h >= 2 cells), worst written time "
+            f"of {when}: ratios {lo:.3g} .. {hi:.3g}; the pressure p of the same columns: {plo:.3g} .. {phi:.3g}; "
+            f"p / sigma_yy under the summit {worst.summit_p_over_s:.3g}"
+        )
+        if mu_s is not None:
+            c = 2 / math.sqrt(3) if hist.axisymmetric else 1.0
+            stress_note += f" (Rankine active state at mu_s = {mu_s:.4g}: {1 / (1 + c * mu_s):.3g})"
     return [
         Check(
             "deposit kinetic energy / peak",
@@ -252,7 +334,8 @@ def rest_checks(
             float(E.max()),
             e_ratio,
             energy,
-            note=f"max of sum 1/2 rho alpha |U|^2 dV over {when}, against its peak over the run",
+            note=f"max of sum 1/2 rho alpha |U|^2 dV over the cells alpha >= 0.5, {when}, against its peak "
+            f"over the run (the air meanwhile: up to {air:.3g} m/s)",
         ),
         Check(
             "deposit interior median speed",
@@ -273,13 +356,12 @@ def rest_checks(
             note=f"cells under > 2 cells of grains, worst written time of {when}; min p {pmin:.4g} Pa",
         ),
         Check(
-            "deposit column pressure / (rho g h/2)",
-            float(np.nanmax(perr)),
+            "column vertical stress / (rho g h/2)",
+            float(np.nanmax(serr)) if np.isfinite(serr).any() else math.nan,
             0.0,
-            float(np.nanmax(perr)),
-            pressure,
-            note=f"depth-averaged p of each column (h >= 2 cells) against the lithostatic mean, worst over "
-            f"{when}: ratios {lo:.3g} .. {hi:.3g}",
+            float(np.nanmax(serr)) if np.isfinite(serr).any() else math.nan,
+            weight,
+            note=stress_note,
         ),
     ]
 
@@ -288,7 +370,7 @@ def format_history(hist: RestHistory) -> str:
     """The history as a table, one row per written time."""
     head = (
         f"{'t/t0':>7} {'E [J]':>10} {'med|U|/v0':>10} {'max|U|/v0':>10} {'p<=0':>6} {'deep':>6} "
-        f"{'p_min[Pa]':>10} {'p/p_lith':>9} {'col err':>8}"
+        f"{'p_min[Pa]':>10} {'p/p_lith':>9} {'p col':>13} {'s_yy col':>13} {'air[m/s]':>8}"
     )
     rows = [head]
     v0 = hist.velocity_scale
@@ -296,7 +378,8 @@ def format_history(hist: RestHistory) -> str:
         rows.append(
             f"{s.time / hist.time_scale:7.3f} {s.kinetic_energy:10.3e} {s.median_speed / v0:10.2e} "
             f"{s.max_speed / v0:10.2e} {s.deep_nonpositive:6d} {s.deep_cells:6d} {s.deep_p_min:10.4g} "
-            f"{s.deep_p_ratio:9.4f} {s.column_p_error:8.3f}"
+            f"{s.deep_p_ratio:9.4f} {s.column_p_ratio_range[0]:6.3f}..{s.column_p_ratio_range[1]:5.3f} "
+            f"{s.column_s_ratio_range[0]:6.3f}..{s.column_s_ratio_range[1]:5.3f} {s.air_max_speed:8.3g}"
         )
     return "\n".join(rows)
 
@@ -317,7 +400,8 @@ def plot_rest(histories: Sequence[tuple[str, RestHistory]], path: Path) -> Path:
         c = line.get_color()
         ax[0, 1].semilogy(t, h.array("median_speed") / h.velocity_scale, "-", color=c, label=f"{label} median")
         ax[0, 1].semilogy(t, h.array("max_speed") / h.velocity_scale, ":", color=c)
-        ax[1, 0].semilogy(t, np.maximum(h.array("column_p_error"), 1e-6), "-", color=c, label=label)
+        ax[1, 0].semilogy(t, np.maximum(h.array("column_s_error"), 1e-6), "-", color=c, label=f"{label} sigma_yy")
+        ax[1, 0].semilogy(t, np.maximum(h.array("column_p_error"), 1e-6), ":", color=c)
         rho_g_H = h.velocity_scale**2 * granular_density(h.case)
         ax[1, 1].plot(t, h.array("deep_p_min") / rho_g_H, "-", color=c, label=label)
     ax[0, 0].axhline(1e-6, color="k", lw=0.8, ls="--")
@@ -325,7 +409,7 @@ def plot_rest(histories: Sequence[tuple[str, RestHistory]], path: Path) -> Path:
     ax[0, 1].axhline(1e-5, color="k", lw=0.8, ls="--")
     ax[0, 1].set_ylabel(r"interior $|U| / \sqrt{g H_0}$ (solid median, dotted max)")
     ax[1, 0].axhline(0.15, color="k", lw=0.8, ls="--")
-    ax[1, 0].set_ylabel(r"max column $|\bar p / (\rho g h/2) - 1|$")
+    ax[1, 0].set_ylabel(r"max column $|\bar\sigma_{yy} / (\rho g h/2) - 1|$ (dotted: $\bar p$)")
     ax[1, 1].axhline(0.0, color="k", lw=0.8, ls="--")
     ax[1, 1].set_ylabel(r"min deep $p / (\rho g H_0)$")
     for a in ax.flat:
@@ -360,7 +444,7 @@ def run(args) -> int:
         histories.append((case.name, hist))
         print(f"{case}: deposit history (v0 = sqrt(g H0) = {hist.velocity_scale:.4g} m/s)")
         print(format_history(hist))
-        checks = rest_checks(hist, window=args.window)
+        checks = rest_checks(hist, window=args.window, mu_s=static_friction(case))
         print(format_table(checks, title=f"{case}: at rest over the last {args.window:g} of the run?"))
         ok = ok and all_passed(checks)
     out = args.output if args.output is not None else args.cases[0] / "validation"

@@ -35,6 +35,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -259,7 +260,7 @@ def _range(v: np.ndarray) -> tuple[float, float]:
     return (float(v.min()), float(v.max())) if v.size else (math.nan, math.nan)
 
 
-def rest_history(case: str | Path, *, axisymmetric: bool | None = None, **options: float) -> RestHistory:
+def rest_history(case: str | Path, *, axisymmetric: bool | None = None, **options: Any) -> RestHistory:
     """:func:`rest_state` at every written time after 0 that has ``alpha.granular``, ``U`` and ``p``."""
     from foamlib import FoamCase
 

@@ -34,6 +34,7 @@ License
 #include "fvMesh.H"
 #include "Time.H"
 #include "OStringStream.H"
+#include "fvcSurfaceIntegrate.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -493,7 +494,9 @@ void Foam::viscosityModels::granularMuI::report()
     {
         Info<< ", of " << nGranular << " granular cells";
     }
-    Info<< ")" << endl;
+    const scalar coNu = maxViscousCourant();
+    Info<< "), viscous Courant number " << coNu << endl;
+    checkMomentumPredictor(coNu);
 
     if (nGranular > 0 && 2*nPFloor > nGranular)
     {
@@ -507,6 +510,63 @@ void Foam::viscosityModels::granularMuI::report()
             << " Check the pressure field, its reference level"
             << " (pRefValue) and 'pressure'/'pMin' in "
             << granularRheology::coeffsName << endl;
+    }
+}
+
+
+Foam::scalar Foam::viscosityModels::granularMuI::maxViscousCourant() const
+{
+    const fvMesh& mesh = U_.mesh();
+    // sum_f |S_f| delta_f / V: the Laplacian's diagonal per unit viscosity
+    const scalarField diag
+    (
+        fvc::surfaceSum(mesh.magSf()*mesh.deltaCoeffs())().primitiveField()
+       /mesh.V().field()
+    );
+    const volScalarField* alphaPtr = mesh.findObject<volScalarField>(alphaName_);
+    scalar coNu = 0;
+    forAll(diag, celli)
+    {
+        if (!alphaPtr || (*alphaPtr)[celli] > 0.5)
+        {
+            coNu = max(coNu, nu_[celli]*diag[celli]);
+        }
+    }
+    return returnReduce(coNu, maxOp<scalar>())*U_.time().deltaTValue();
+}
+
+
+void Foam::viscosityModels::granularMuI::checkMomentumPredictor
+(
+    const scalar coNu
+)
+{
+    const dictionary& solution = U_.mesh().solutionDict();
+    if (warnedPredictor_ || coNu <= 1 || !solution.found("PIMPLE"))
+    {
+        return;
+    }
+    const Switch predictor
+    (
+        solution.subDict("PIMPLE").lookupOrDefault<Switch>
+        (
+            "momentumPredictor",
+            true
+        )
+    );
+    if (predictor)
+    {
+        warnedPredictor_ = true;
+        WarningInFunction
+            << "granularMuI " << name_ << ": system/fvSolution PIMPLE has"
+            << " momentumPredictor on while the viscous Courant number"
+            << " nu dt/dx^2 reaches " << coNu << " (time "
+            << U_.time().timeName() << ")." << nl
+            << "    The pressure correction uses only the diagonal of the"
+            << " momentum matrix: where the viscosity is large (static zones"
+            << " at the cap) it overshoots, the pressure oscillates and goes"
+            << " negative and a deposit does not come to rest. Set"
+            << " 'momentumPredictor no;' (docs/rest.md)." << endl;
     }
 }
 
@@ -532,6 +592,7 @@ Foam::viscosityModels::granularMuI::granularMuI
     nPFloor_(0),
     alphaName_(),
     reportedTimeIndex_(-1),
+    warnedPredictor_(false),
     nu_
     (
         IOobject

@@ -270,6 +270,9 @@ protected:
         //- Time index of the last report
         label reportedTimeIndex_;
 
+        //- Whether the momentum-predictor warning has been given (once a run)
+        bool warnedPredictor_;
+
 
         //- The viscosity
         volScalarField nu_;
@@ -293,6 +296,17 @@ protected:
         //- checked before any comparison, so the same with FOAM_SIGFPE on
         //- (where the first comparison would raise SIGFPE) and off
         void checkFinite(const volScalarField* pPtr) const;
+
+        //- Largest viscous Courant number nu dt sum_f(|S_f| delta_f)/V of
+        //- the granular region (the viscous diagonal of the momentum
+        //- matrix over its time-derivative diagonal), over processors
+        scalar maxViscousCourant() const;
+
+        //- Warning, once, when the solver's PIMPLE dictionary has
+        //- momentumPredictor on while the viscous Courant number is above
+        //- 1: interFoam's pressure correction then overshoots in the static
+        //- zones (docs/rest.md)
+        void checkMomentumPredictor(const scalar coNu);
 
         //- The granular phase fraction with interface alphaWeighted
         //- (FatalError when it does not exist), else nullptr

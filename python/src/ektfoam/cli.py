@@ -35,6 +35,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "ektfoam.studies.collapse_sweep",
         "granular column collapse at several aspect ratios vs Lube/Lajeunesse",
     ),
+    "rest-study": (
+        "ektfoam.studies.rest_study",
+        "collapse variants (solver settings, cap, law) x meshes: is the deposit at rest? (docs/rest.md)",
+    ),
     "convert-muI": (
         "ektfoam.cases.convert_muI",
         "convert an OpenFOAM-muI case (muI, muIreg) into an ektFoam granularMuI case",

@@ -7,6 +7,7 @@ imports a study (an import-linter ``layers`` contract in ``python/pyproject.toml
 ==================================  =========================================================
 ``ektfoam sweep``                   :mod:`~ektfoam.studies.sweep`: numerical rheometer
 ``ektfoam collapse-sweep``          :mod:`~ektfoam.studies.collapse_sweep`: column collapse
+``ektfoam rest-study``              :mod:`~ektfoam.studies.rest_study`: deposits at rest
 ``ektfoam bench``                   :mod:`~ektfoam.studies.bench`: whole-case trade study
 ``ektfoam table-study``             :mod:`~ektfoam.studies.table_sizes`: table size vs error
 ``ektfoam extremes``                :mod:`~ektfoam.studies.extremes`: solver runs at extremes

@@ -8,7 +8,8 @@ the fraction. Per angle, with the thin (fraction < 1) and thick (fraction > 1) r
   to the creep of the Theta floor);
 - ``flowFactor``: the thick layer's final mean velocity against the steady non-local reference
   ``incline(..., density="constant")`` at the same depth, as the factor ``max(r, 1/r)``;
-- the h_stop of the closed form (``hstop_linear``) equals the one the runs were built from.
+- the h_stop of the closed form (``hstop_linear``, for the material of granularMuICoeffs and the
+  base of the run's 0/U and 0/Theta conditions) equals the one the runs were built from.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from typing import Any
 
 from ..cases.read import as_float, dictionary
 from .inclined_plane import mean_velocity_history
+from .nonlocal_incline import base_wall
 from .report import Check
 from .spec import tolerances
 
@@ -36,7 +38,7 @@ def _runs(case: Path) -> dict[float, dict[float, Path]]:
 
 
 def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
-    from ..non_local import Grains, JohnsonJackson, hstop_linear, incline
+    from ..non_local import Grains, hstop_linear, incline
 
     tol = tolerances(spec, DEFAULTS)
     checks: list[Check] = []
@@ -49,7 +51,7 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
         fthin, fthick = max(thin), min(thick)
         co = dict(dictionary(runs[fthick] / "constant" / "transportProperties")["granularMuICoeffs"])
         grains = Grains(as_float(co["e_n"]), as_float(co["mu_p"]), as_float(co["d"]), as_float(co["rho_p"]))
-        base = JohnsonJackson(1.0, 0.7)
+        base = base_wall(runs[fthick], "0")
         hs = hstop_linear(grains, theta, base).h_stop
         hs_case = as_float(dictionary(runs[fthick] / "constant" / "slope")["h_stop"], "h_stop")
         checks.append(

@@ -1,0 +1,305 @@
+r"""``ektfoam rest-study``: why a collapsed column does (not) come to rest (issue 22, docs/rest.md).
+
+Each *variant* is the column-collapse case with a few dictionary entries changed (solver
+settings, the cap, the law); the study clones the case once per variant and mesh
+(``--cells``), runs its ``Allrun -aspect A -cells N`` (2 at a time), and measures the deposit
+with :mod:`ektfoam.validation.deposit_rest`: kinetic energy and interior speed over the last
+half of the run, the pressure of the deep cells, the depth-averaged vertical stress and
+pressure of each column against ``rho g h/2``; with the runout (one-grain front), ``H/L0``,
+the steps and the wall time.
+
+Writes into ``--output``: ``rest_study.md`` (the table), ``rest_study.json``,
+``rest_study.png`` (energy, speed, stress histories) and ``rest_deposits.png`` (the final
+deposits). The built-in variants (``--variants``, default all but ``outer``):
+
+=================  ===========================================================================
+``shipped``        the tutorial before issue 22: momentumPredictor yes, nuMax 10
+``predictor``      momentumPredictor yes at the tutorial's nuMax
+``nuMax10``        momentumPredictor no, nuMax 10
+``cure``           the tutorial as it is (momentumPredictor no, nuMax 1000)
+``nuMax1e4``       the cure with nuMax 1e4 (the cap one order of magnitude up)
+``BarkerGray``     the cure with lowIRegularisation BarkerGray
+``JFP``            the cure with law JopForterrePouliquen at Lagree et al.'s (0.32, 0.6, 0.4)
+``outer``          momentumPredictor yes, nuMax 10, 20 outer correctors with residual control,
+                   p_rgh relaxed 0.3, U 0.7 (about 20 x the cost)
+=================  ===========================================================================
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from concurrent.futures import ThreadPoolExecutor, as_completed
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ektfoam.cases.clone import clone_case, set_entries
+from ektfoam.errors import CommandError
+from ektfoam.studies import TUTORIALS
+from ektfoam.studies.collapse_sweep import run_one
+from ektfoam.validation import column_collapse as cc
+from ektfoam.validation import deposit_rest as rest
+
+__all__ = ["VARIANTS", "RestRun", "prepare", "measure", "study", "table", "add_arguments", "run"]
+
+_COEFFS = "granular/granularMuICoeffs"
+_TP = "constant/transportProperties"
+_FS = "system/fvSolution"
+
+#: variant -> {dictionary file (case-relative): {entry: value}}
+VARIANTS: dict[str, dict[str, dict[str, Any]]] = {
+    "shipped": {_FS: {"PIMPLE/momentumPredictor": True}, _TP: {f"{_COEFFS}/nuMax": 10}},
+    "predictor": {_FS: {"PIMPLE/momentumPredictor": True}},
+    "nuMax10": {_TP: {f"{_COEFFS}/nuMax": 10}},
+    "cure": {},
+    "nuMax1e4": {_TP: {f"{_COEFFS}/nuMax": 1e4}},
+    "BarkerGray": {_TP: {f"{_COEFFS}/lowIRegularisation": "BarkerGray"}},
+    "JFP": {
+        _TP: {
+            f"{_COEFFS}/law": "JopForterrePouliquen",
+            f"{_COEFFS}/mu_s": 0.32,
+            f"{_COEFFS}/mu_2": 0.6,
+            f"{_COEFFS}/I_0": 0.4,
+        }
+    },
+    "outer": {
+        _FS: {
+            "PIMPLE/momentumPredictor": True,
+            "PIMPLE/nOuterCorrectors": 20,
+            "PIMPLE/outerCorrectorResidualControl": {
+                "p_rgh": {"tolerance": 1e-6, "relTol": 0},
+                "U": {"tolerance": 1e-7, "relTol": 0},
+            },
+            "relaxationFactors": {"fields": {"p_rgh": 0.3}, "equations": {"U": 0.7, "UFinal": 1}},
+        },
+        _TP: {f"{_COEFFS}/nuMax": 10},
+    },
+}
+#: the JFP variant's law has no e_n, mu_p: they are removed from the coefficients
+_REMOVE = {"JFP": {_TP: [f"{_COEFFS}/e_n", f"{_COEFFS}/mu_p"]}}
+
+
+@dataclass
+class RestRun:
+    """One variant on one mesh."""
+
+    variant: str
+    cells: int
+    case: str
+    returncode: int
+    wall_time: float  #: [s] of the Allrun (mesh, solver, validation)
+    steps: int = 0
+    runout: float = math.nan  #: final (L - L0)/L0 (the case's front: one grain in the tutorial)
+    height: float = math.nan  #: final H/L0
+    energy: float = math.nan  #: max kinetic energy over the last half / peak
+    speed: float = math.nan  #: max interior median speed over the last half / sqrt(g H0)
+    max_speed: float = math.nan  #: max interior speed over the last half / sqrt(g H0)
+    deep_nonpositive: int = 0  #: most deep cells with p <= 0 at one written time of the last half
+    deep_p_min: float = math.nan  #: [Pa]
+    stress: tuple[float, float] = (math.nan, math.nan)  #: column sigma_yy / (rho g h/2), final time
+    pressure: tuple[float, float] = (math.nan, math.nan)  #: column p / (rho g h/2), final time
+    summit_p_over_s: float = math.nan
+    steady: float = math.nan  #: relative change of runout and height over the last half
+    message: str = ""
+    history: dict[str, list[float]] = field(default_factory=dict)
+
+
+def prepare(src: Path, dst: Path, variant: str) -> Path:
+    """Clone ``src`` into ``dst`` with the entries of ``variant`` set."""
+    if variant not in VARIANTS:
+        raise CommandError(f"variant {variant!r} is not one of {sorted(VARIANTS)}")
+    clone_case(src, dst, overwrite=True)
+    for path, entries in VARIANTS[variant].items():
+        if entries:
+            set_entries(dst / path, entries)
+    for path, keys in _REMOVE.get(variant, {}).items():
+        from foamlib import FoamFile
+
+        f: Any = FoamFile(dst / path)
+        with f:
+            for key in keys:
+                del f[tuple(key.split("/"))]
+    return dst
+
+
+def measure(out: RestRun) -> RestRun:
+    """Fill the deposit measures of a finished run (its Allrun may have failed its checks)."""
+    case = Path(out.case)
+    try:
+        dep = cc.analyse(case)
+        hist = rest.rest_history(case)
+    except (FileNotFoundError, ValueError) as exc:
+        out.message = out.message or str(exc)
+        return out
+    out.runout, out.height = dep.runout, dep.final_height
+    late = hist.late(0.5)
+    E = hist.array("kinetic_energy")
+    out.energy = float(E[late].max() / E.max())
+    out.speed = float(np.nanmax(hist.array("median_speed")[late]) / hist.velocity_scale)
+    out.max_speed = float(np.nanmax(hist.array("max_speed")[late]) / hist.velocity_scale)
+    out.deep_nonpositive = int(hist.array("deep_nonpositive")[late].max())
+    out.deep_p_min = float(np.nanmin(hist.array("deep_p_min")[late]))
+    last = hist.states[-1]
+    out.stress, out.pressure = last.column_s_ratio_range, last.column_p_ratio_range
+    out.summit_p_over_s = last.summit_p_over_s
+    out.steady = cc.steady_check(dep, 1.0, 0.5).error
+    out.history = {
+        "t": list(hist.times / hist.time_scale),
+        "energy": list(E / E.max()),
+        "median_speed": list(hist.array("median_speed") / hist.velocity_scale),
+        "max_speed": list(hist.array("max_speed") / hist.velocity_scale),
+        "stress_error": list(hist.array("column_s_error")),
+        "deep_p_min": list(hist.array("deep_p_min")),
+    }
+    return out
+
+
+def _one(src: Path, outdir: Path, variant: str, cells: int, aspect: float) -> RestRun:
+    base = prepare(src, outdir / "sources" / variant, variant)
+    dst = outdir / f"{variant}_{cells}"
+    r = run_one(base, dst, aspect, cells)
+    out = RestRun(variant, cells, str(dst), r.returncode, r.wall_time, r.steps, message=r.message)
+    return measure(out)
+
+
+def study(
+    src: Path, outdir: Path, variants: list[str], cells: list[int], aspect: float = 1.0, jobs: int = 2
+) -> list[RestRun]:
+    """Run every variant on every mesh (``jobs`` at a time); results in (variant, cells) order."""
+    from tqdm import tqdm
+
+    src, outdir = Path(src).resolve(), Path(outdir).resolve()
+    outdir.mkdir(parents=True, exist_ok=True)
+    for v in variants:
+        if v not in VARIANTS:
+            raise CommandError(f"--variants {v}: not one of {sorted(VARIANTS)}")
+    todo = [(v, n) for v in variants for n in cells]
+    results: dict[tuple[str, int], RestRun] = {}
+    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool, tqdm(total=len(todo), desc="rest study") as bar:
+        futures = {pool.submit(_one, src, outdir, v, n, aspect): (v, n) for v, n in todo}
+        for fut in as_completed(futures):
+            results[futures[fut]] = fut.result()
+            bar.update(1)
+    return [results[k] for k in todo]
+
+
+def table(runs: list[RestRun]) -> str:
+    """The study as a markdown table."""
+    head = (
+        "variant",
+        "cells",
+        "(L-L0)/L0",
+        "H/L0",
+        "E/E_peak (last half)",
+        "median / max interior speed / sqrt(gH0)",
+        "deep cells p <= 0",
+        "min deep p [Pa]",
+        "column sigma_yy / (rho g h/2)",
+        "column p / (rho g h/2)",
+        "change, last half",
+        "steps",
+        "wall [s]",
+    )
+    rows = []
+    for r in runs:
+        rows.append(
+            (
+                r.variant,
+                str(r.cells),
+                f"{r.runout:.4g}",
+                f"{r.height:.4g}",
+                f"{r.energy:.2g}",
+                f"{r.speed:.2g} / {r.max_speed:.2g}",
+                str(r.deep_nonpositive),
+                f"{r.deep_p_min:.4g}",
+                f"{r.stress[0]:.3g} .. {r.stress[1]:.3g}",
+                f"{r.pressure[0]:.3g} .. {r.pressure[1]:.3g}",
+                f"{100 * r.steady:.2g} %",
+                str(r.steps),
+                f"{r.wall_time:.0f}",
+            )
+        )
+    lines = ["| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
+    return "\n".join(lines + ["| " + " | ".join(row) + " |" for row in rows])
+
+
+def plot(runs: list[RestRun], outdir: Path) -> list[Path]:
+    """``rest_study.png`` (histories) and ``rest_deposits.png`` (final deposits h(x))."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(2, 2, figsize=(11, 7), constrained_layout=True)
+    for r in runs:
+        if not r.history:
+            continue
+        h, label = r.history, f"{r.variant} {r.cells}"
+        (line,) = ax[0, 0].semilogy(h["t"], h["energy"], label=label)
+        ax[0, 1].semilogy(h["t"], h["median_speed"], color=line.get_color())
+        ax[1, 0].semilogy(h["t"], np.maximum(h["stress_error"], 1e-4), color=line.get_color())
+        ax[1, 1].plot(h["t"], h["deep_p_min"], color=line.get_color())
+    ax[0, 0].set_ylabel("kinetic energy (alpha >= 0.5) / peak")
+    ax[0, 1].set_ylabel(r"interior median $|U| / \sqrt{g H_0}$")
+    ax[1, 0].set_ylabel(r"max column $|\bar\sigma_{yy} / (\rho g h / 2) - 1|$")
+    ax[1, 1].set_ylabel("min p of the deep cells [Pa]")
+    ax[1, 1].set_yscale("symlog", linthresh=10)
+    for a, lim in zip(ax.flat, (1e-6, 1e-5, 0.15, 0.0)):
+        a.axhline(lim, color="k", lw=0.8, ls="--")
+        a.set_xlabel(r"$t / \sqrt{H_0/g}$")
+        a.grid(alpha=0.3)
+    ax[0, 0].legend(fontsize=7, ncol=2)
+    fig.suptitle("column collapse a = 1: is the deposit at rest? (dashed: the checks' limits)", fontsize=10)
+    paths = [outdir / "rest_study.png"]
+    fig.savefig(paths[0], dpi=110)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(9, 3.6), constrained_layout=True)
+    for r in runs:
+        try:
+            dep = cc.analyse(r.case)
+        except (FileNotFoundError, ValueError):
+            continue
+        c = dep.column
+        ax.plot(dep.x / c.L0, dep.profiles[-1] / c.L0, label=f"{r.variant} {r.cells}")
+    ax.set_xlabel(r"$x / L_0$")
+    ax.set_ylabel(r"$h / L_0$ (final)")
+    ax.legend(fontsize=7, ncol=2)
+    ax.grid(alpha=0.3)
+    paths.append(outdir / "rest_deposits.png")
+    fig.savefig(paths[1], dpi=110)
+    plt.close(fig)
+    return paths
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("case", type=Path, nargs="?", default=TUTORIALS / "columnCollapse", help="collapse case")
+    parser.add_argument("--output", type=Path, required=True, help="folder for the runs, table and figures")
+    parser.add_argument(
+        "--variants",
+        nargs="+",
+        default=[v for v in VARIANTS if v != "outer"],
+        help=f"variants to run (of {', '.join(VARIANTS)})",
+    )
+    parser.add_argument("--cells", type=int, nargs="+", default=[16], help="cells across the column (each)")
+    parser.add_argument("--aspect", type=float, default=1.0, help="aspect ratio H0/L0")
+    parser.add_argument("--jobs", type=int, default=2, help="Allruns at a time")
+
+
+def run(args: argparse.Namespace) -> int:
+    if not (args.case / "system" / "ektValidation").is_file():
+        raise CommandError(f"{args.case}: not a collapse case (no system/ektValidation)")
+    if any(n < 2 for n in args.cells):
+        raise CommandError(f"--cells {args.cells}: each must be >= 2")
+    runs = study(args.case, args.output, args.variants, args.cells, args.aspect, args.jobs)
+    text = table(runs)
+    print(text)
+    (args.output / "rest_study.md").write_text(text + "\n")
+    (args.output / "rest_study.json").write_text(json.dumps([asdict(r) for r in runs], indent=1, default=float))
+    for p in plot(runs, args.output):
+        print("figure:", p)
+    return 0

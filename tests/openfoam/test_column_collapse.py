@@ -1,6 +1,9 @@
 """The columnCollapse tutorial (interFoam, EKT mu(I)) through its Allrun, and its analysis.
 
-A coarse copy (12 cells across the column) of tutorials/columnCollapse at a = 1. The
+A copy of tutorials/columnCollapse at a = 1 and its 16 cells across the column, run to the
+tutorial's 24 sqrt(H0/g): the deposit within the experiments and at rest (issue 22), and the
+same case with the settings it shipped with before issue 22 (momentumPredictor yes, nuMax 10),
+which the rest checks must fail. The
 experimental numbers are the published fits worked out by hand here
 (Lube et al. 2005: 1.2 a; Lajeunesse et al. 2005 as quoted by Lagree et al. 2011: 1.8 a).
 The pure-analysis tests at the end need no OpenFOAM.
@@ -22,7 +25,7 @@ from ektfoam.validation.command import validate_case
 from ektfoam.validation.report import all_passed
 
 TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "columnCollapse"
-CELLS = 12
+CELLS = 16
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +42,7 @@ def test_tutorial_deposit_within_experiments(collapsed):
     assert all(r["passed"] for r in rows.values()), rows
     runout = rows["runout (L - L0)/L0"]["simulated"]
     assert 0.75 * 1.2 <= runout <= 1.25 * 1.8
-    # volume: L0 H0 dz = 0.05 x 0.05 x (0.05/12)
+    # volume: L0 H0 dz = 0.05 x 0.05 x (0.05/16)
     assert rows["granular volume"]["reference"] == pytest.approx(0.05 * 0.05 * 0.05 / CELLS, rel=1e-9)
     dep = cc.analyse(collapsed)
     # the grains left the column and stopped: front beyond L0, the column lower than H0
@@ -47,6 +50,41 @@ def test_tutorial_deposit_within_experiments(collapsed):
     assert dep.height[-1] < dep.column.H0
     assert dep.height[0] == pytest.approx(dep.column.H0, rel=1e-6)
     assert (collapsed / "validation" / "columnCollapse_deposit.png").stat().st_size > 10_000
+
+
+REST = ("deposit kinetic energy / peak", "deposit interior median speed", "deep deposit cells with p <= 0",
+        "column vertical stress / (rho g h/2)")
+
+
+def test_deposit_at_rest(collapsed):
+    """Issue 22: over the last half the deposit is at rest (kinetic energy <= 1e-6 of its peak,
+    interior median <= 1e-5 sqrt(g H0)), its deep pressure positive, its columns' vertical
+    stress within 15 % of rho g h/2, and runout and height steady to 1 %."""
+    rows = {r["quantity"]: r for r in json.loads((collapsed / "validation" / "results.json").read_text())}
+    for q in (*REST, "runout and height change, last 50 %", "deposit change, last 50 %"):
+        assert rows[q]["passed"], rows[q]
+    assert rows["deposit change, last 50 %"]["tolerance"] == 0.002
+    assert rows["runout and height change, last 50 %"]["tolerance"] == 0.01
+    # the front at one grain diameter (frontGrains 1): d = 1 mm
+    assert cc.analyse(collapsed).h_front == pytest.approx(1e-3)
+    assert (collapsed / "validation" / "rest.png").stat().st_size > 10_000
+
+
+def test_rest_checks_fail_with_the_momentum_predictor(openfoam, tmp_path):
+    """The collapse as shipped before issue 22 (momentumPredictor yes, nuMax 10) does not come to
+    rest: its pressure oscillates and goes negative in the deposit. The checks must say so."""
+    case = clone_case(TUTORIAL, tmp_path / "predictor")
+    set_entries(case / "system" / "fvSolution", {"PIMPLE/momentumPredictor": True})
+    set_entries(case / "constant" / "transportProperties", {"granular/granularMuICoeffs/nuMax": 10})
+    proc = subprocess.run(["./Allrun", "-cells", str(CELLS)], cwd=case, capture_output=True, text=True,
+                          timeout=900)
+    assert proc.returncode != 0, "the validation passed a deposit that does not rest"
+    rows = {r["quantity"]: r for r in json.loads((case / "validation" / "results.json").read_text())}
+    failed = {q for q in REST if not rows[q]["passed"]}
+    assert failed == set(REST), rows
+    # the model said why, once
+    log = (case / "log.interFoam").read_text()
+    assert log.count("has momentumPredictor on while the viscous Courant number") == 1
 
 
 def test_validation_fails_for_another_aspect_ratio(collapsed, tmp_path):

@@ -1,18 +1,20 @@
 """The columnCollapse3D tutorial (interFoam on a wedge, EKT mu(I)) through its Allrun.
 
-A coarse copy (10 cells across the column, 455 cells) of tutorials/columnCollapse3D at a = 1,
-serial and on 2 processes. The experimental numbers are the published fits worked out by
+A copy of tutorials/columnCollapse3D at a = 1 and its 16 cells across the column (1120 cells),
+run to 24 sqrt(H0/g), serial and on 2 processes: the deposit within the experiments and at rest
+(issue 22: kinetic energy, interior speed, deep pressure, vertical stress against the weight of
+the grains above, steady over the last half; ektfoam.validation.deposit_rest). The experimental numbers are the published fits worked out by
 hand (Lube et al. 2004: 1.24 a, 0.88 a^(1/6); Lajeunesse et al. 2004 as quoted by Staron &
 Hinch 2005: 2.0 a^(1/2), plateau 0.74); the volumes are those of the cylinder
 (pi R0^2 H0) and of its wedge (tan(2.5 deg) R0^2 H0). The front is where the thickness
-first falls below one grain diameter (frontGrains 1, d = 1 mm = 0.2 cell here).
+first falls below one grain diameter (frontGrains 1, d = 1 mm = 0.32 cell here).
 
 Serial = parallel: the decomposed run (method simple, 2 x 1 x 1, split along r) gives the
 serial deposit within TOL_PARALLEL. The two runs' linear solves differ in round-off (NOTES.md:
-1e-5 relative in a short transient); over the ~2300 steps of the collapse this was measured at
-1.1e-5 R0 on the runout, 2.4e-5 R0 on the height and 7e-7 on the volume. The tolerances: 1e-3 R0
-on the front and the height (a hundredth of a cell at 10 cells, 40 times the measured
-differences) and 1e-5 on the volume (the solver's own conservation error, 9e-6 at 16 cells).
+1e-5 relative in a short transient); over the ~2300 steps of the collapse at 10 cells (before
+issue 22) this was measured at 1.1e-5 R0 on the runout, 2.4e-5 R0 on the height and 7e-7 on the
+volume. The tolerances: 1e-3 R0 on the front and the height (0.016 cell at 16 cells) and 1e-5 on
+the volume (the solver's own conservation error, 9e-6 at 16 cells).
 """
 from __future__ import annotations
 
@@ -31,9 +33,9 @@ from ektfoam.validation.command import validate_case
 from ektfoam.validation.report import all_passed
 
 TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "columnCollapse3D"
-CELLS = 10
+CELLS = 16
 R0 = H0 = 0.05
-TOL_PARALLEL = 1e-3   # on (L - R0)/R0 and H/R0 (fractions of R0): 0.01 cell at 10 cells
+TOL_PARALLEL = 1e-3   # on (L - R0)/R0 and H/R0 (fractions of R0): 0.016 cell at 16 cells
 TOL_PARALLEL_VOLUME = 1e-5
 
 
@@ -87,6 +89,19 @@ def test_deposit_within_experiments(serial):
     assert dep.front[-1] > 1.5 * R0 and dep.height[-1] < 0.9 * H0
     assert dep.volume(0) == pytest.approx(math.pi * R0**2 * H0, rel=1e-9)
     assert (serial / "validation" / "columnCollapse3D_deposit.png").stat().st_size > 10_000
+
+
+def test_deposit_at_rest(serial):
+    """Issue 22: the deposit is at rest over the last half and carries the weight of its grains."""
+    rows = _rows(serial)
+    for q in ("deposit kinetic energy / peak", "deposit interior median speed", "deep deposit cells with p <= 0",
+              "column vertical stress / (rho g h/2)", "runout and height change, last 50 %",
+              "deposit change, last 50 %"):
+        assert rows[q]["passed"], rows[q]
+    assert rows["deposit kinetic energy / peak"]["tolerance"] == 1e-6
+    assert rows["deposit interior median speed"]["tolerance"] == 1e-5
+    assert rows["column vertical stress / (rho g h/2)"]["tolerance"] == 0.15
+    assert (serial / "validation" / "rest.png").stat().st_size > 10_000
 
 
 def test_planar_kind_refuses_the_wedge(serial, tmp_path):

@@ -19,6 +19,7 @@ deposits). The built-in variants (``--variants``, default all but ``outer``):
 ``cure``           the tutorial as it is (momentumPredictor no, nuMax 1000)
 ``nuMax1e4``       the cure with nuMax 1e4 (the cap one order of magnitude up)
 ``BarkerGray``     the cure with lowIRegularisation BarkerGray
+``mixture``        the cure with interface mixture (interFoam's own viscosity mixture)
 ``JFP``            the cure with law JopForterrePouliquen at Lagree et al.'s (0.32, 0.6, 0.4)
 ``outer``          momentumPredictor yes, nuMax 10, 20 outer correctors with residual control,
                    p_rgh relaxed 0.3, U 0.7 (about 20 x the cost)
@@ -58,6 +59,7 @@ VARIANTS: dict[str, dict[str, dict[str, Any]]] = {
     "cure": {},
     "nuMax1e4": {_TP: {f"{_COEFFS}/nuMax": 1e4}},
     "BarkerGray": {_TP: {f"{_COEFFS}/lowIRegularisation": "BarkerGray"}},
+    "mixture": {_TP: {f"{_COEFFS}/interface": "mixture"}},
     "JFP": {
         _TP: {
             f"{_COEFFS}/law": "JopForterrePouliquen",

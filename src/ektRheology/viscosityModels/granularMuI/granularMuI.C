@@ -563,10 +563,11 @@ void Foam::viscosityModels::granularMuI::checkMomentumPredictor
             << " nu dt/dx^2 reaches " << coNu << " (time "
             << U_.time().timeName() << ")." << nl
             << "    The pressure correction uses only the diagonal of the"
-            << " momentum matrix: where the viscosity is large (static zones"
-            << " at the cap) it overshoots, the pressure oscillates and goes"
-            << " negative and a deposit does not come to rest. Set"
-            << " 'momentumPredictor no;' (docs/rest.md)." << endl;
+            << " momentum matrix: in static zones (cells at the cap) it can"
+            << " overshoot the implicit predictor's velocity. On the column"
+            << " collapse the deposit's pressure oscillated and went negative"
+            << " and the heap never came to rest (docs/rest.md). If this case"
+            << " must come to rest, set 'momentumPredictor no;'." << endl;
     }
 }
 

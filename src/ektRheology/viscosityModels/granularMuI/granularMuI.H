@@ -60,8 +60,12 @@ Description
 
     Nothing is printed inside correct() except, at write times only (once
     per time step), one line with the cells at the cap and floor of the
-    regularisation and, for table laws, the cells with I outside the
-    table, summed over processors.  Constants are computed once, when the
+    regularisation, for table laws the cells with I outside the table,
+    the cells at pMin and the largest viscous Courant number of the
+    granular region, nu dt sum_f(|S_f| delta_f)/V, summed or maximised over
+    processors; and a warning, once a run, when the solver's PIMPLE
+    dictionary has momentumPredictor on while that number exceeds 1 (the
+    column collapse did not come to rest so: docs/rest.md).  Constants are computed once, when the
     dictionary is read (EKTtable builds its table then).
 
     In interFoam the model is the granular phase's (its nu field is named

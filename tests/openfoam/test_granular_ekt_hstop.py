@@ -3,10 +3,11 @@ tutorials/nonLocal/hstop run as it stands (its Allrun and `ektfoam validate`).
 
 At two angles (25 and 22 deg; e_n 0.7, mu_p 0.5, Johnson-Jackson base phi' 1, e_w 0.7) a layer
 0.9 h_stop deep, started from rest with Theta = 1e-4 m2/s2, decelerates to the creep of the Theta
-floor (nu_eff = K d p/(rho ThetaMin^1/2): mean velocity below 1 % of the flowing layer's), and a
-layer 1.1 h_stop deep reaches a steady flowing state (within a factor 2 of the steady Python
-solution at that depth): the model's h_stop lies within 10 % of the closed form. At least 5
-cells per grain diameter (with 2.5 per d the 22 deg layer still flowed at 0.9 h_stop).
+floor (nu_eff = K d p/(rho ThetaMin^1/2), ThetaMin 1e-14 set by the Allrun: mean velocity below
+1e-3 of the flowing layer's), and a layer 1.1 h_stop deep reaches a steady flowing state (within a
+factor 2 of the steady Python solution at that depth): the model's h_stop lies within 10 % of the
+closed form. At least 5 cells per grain diameter and 32 cells (with 2.5 per d the 22 deg layer
+still flowed at 0.9 h_stop; with 16 cells a 25 deg layer of e_n 0.8 did).
 """
 from __future__ import annotations
 
@@ -30,5 +31,5 @@ def test_hstop_tutorial_brackets_hstop(openfoam, tmp_path, record_property):
     record_property("checks", rows)
     assert rows and all(r["passed"] for r in rows)
     ratios = [r for r in rows if "/ u_mean" in r["quantity"]]
-    assert len(ratios) == 2 and all(r["error"] < 0.01 for r in ratios)
+    assert len(ratios) == 2 and all(r["error"] <= 1e-3 for r in ratios)
     assert (root / "hstop" / "validation" / "nonLocalHstop_history.png").is_file()

@@ -71,10 +71,13 @@ def test_deposit_at_rest(collapsed):
 
 
 def test_rest_checks_fail_with_the_momentum_predictor(openfoam, tmp_path):
-    """The collapse as shipped before issue 22 (momentumPredictor yes, nuMax 10) does not come to
-    rest: its pressure oscillates and goes negative in the deposit. The checks must say so."""
+    """The collapse as shipped before issue 22 (momentumPredictor yes, nuMax 10, p_rgh solved to
+    1e-7, maxCo 0.5) does not come to rest: its pressure oscillates and goes negative in the
+    deposit. The checks must say so."""
     case = clone_case(TUTORIAL, tmp_path / "predictor")
-    set_entries(case / "system" / "fvSolution", {"PIMPLE/momentumPredictor": True})
+    set_entries(case / "system" / "fvSolution", {"PIMPLE/momentumPredictor": True, "solvers/p_rgh/tolerance": 1e-7,
+                                                  'solvers/"pcorr.*"/tolerance': 1e-5})
+    set_entries(case / "system" / "controlDict", {"maxCo": 0.5, "maxAlphaCo": 0.5})
     set_entries(case / "constant" / "transportProperties", {"granular/granularMuICoeffs/nuMax": 10})
     proc = subprocess.run(["./Allrun", "-cells", str(CELLS)], cwd=case, capture_output=True, text=True,
                           timeout=900)

@@ -13,10 +13,13 @@ Writes into ``--output``: ``rest_study.md`` (the table), ``rest_study.json``,
 deposits). The built-in variants (``--variants``, default all but ``outer``):
 
 =================  ===========================================================================
-``shipped``        the tutorial before issue 22: momentumPredictor yes, nuMax 10
-``predictor``      momentumPredictor yes at the tutorial's nuMax
-``nuMax10``        momentumPredictor no, nuMax 10
-``cure``           the tutorial as it is (momentumPredictor no, nuMax 1000)
+``shipped``        the tutorial before issue 22: momentumPredictor yes, nuMax 10, p_rgh solved
+                   to 1e-7 (pcorr 1e-5), maxCo and maxAlphaCo 0.5
+``predictor``      the tutorial with momentumPredictor yes
+``nuMax10``        the tutorial with nuMax 10
+``tolerance``      the tutorial with p_rgh solved to 1e-7 (pcorr 1e-5)
+``Co0.5``          the tutorial with maxCo and maxAlphaCo 0.5
+``cure``           the tutorial as it is (momentumPredictor no, nuMax 1000, p_rgh 1e-12, Co 0.05)
 ``nuMax1e4``       the cure with nuMax 1e4 (the cap one order of magnitude up)
 ``BarkerGray``     the cure with lowIRegularisation BarkerGray
 ``mixture``        the cure with interface mixture (interFoam's own viscosity mixture)
@@ -51,11 +54,22 @@ _COEFFS = "granular/granularMuICoeffs"
 _TP = "constant/transportProperties"
 _FS = "system/fvSolution"
 
+_CD = "system/controlDict"
+#: the solver settings of the tutorial before issue 22 (with the predictor: _OLD_SOLVE)
+_OLD_TOLERANCE = {"solvers/p_rgh/tolerance": 1e-7, 'solvers/"pcorr.*"/tolerance': 1e-5}
+_OLD_STEP = {"maxCo": 0.5, "maxAlphaCo": 0.5}
+
 #: variant -> {dictionary file (case-relative): {entry: value}}
 VARIANTS: dict[str, dict[str, dict[str, Any]]] = {
-    "shipped": {_FS: {"PIMPLE/momentumPredictor": True}, _TP: {f"{_COEFFS}/nuMax": 10}},
+    "shipped": {
+        _FS: {"PIMPLE/momentumPredictor": True, **_OLD_TOLERANCE},
+        _TP: {f"{_COEFFS}/nuMax": 10},
+        _CD: _OLD_STEP,
+    },
     "predictor": {_FS: {"PIMPLE/momentumPredictor": True}},
     "nuMax10": {_TP: {f"{_COEFFS}/nuMax": 10}},
+    "tolerance": {_FS: _OLD_TOLERANCE},
+    "Co0.5": {_CD: _OLD_STEP},
     "cure": {},
     "nuMax1e4": {_TP: {f"{_COEFFS}/nuMax": 1e4}},
     "BarkerGray": {_TP: {f"{_COEFFS}/lowIRegularisation": "BarkerGray"}},

@@ -103,9 +103,12 @@ class RestHistory:
         return self.array("time")
 
     def late(self, fraction: float) -> np.ndarray:
-        """Mask of the written times in the last ``fraction`` of the run."""
+        """Mask of the written times in the last ``fraction`` of the run (the window of the
+        collapse validations' arrest and steady checks)."""
+        from .column_collapse import _window_start
+
         t = self.times
-        return t >= t[0] + (1.0 - fraction) * (t[-1] - t[0]) - 1e-12 * max(abs(t[-1]), 1.0)
+        return np.arange(t.size) >= _window_start(t, fraction)
 
 
 def granular_density(case: str | Path, phase: str = "granular") -> float:

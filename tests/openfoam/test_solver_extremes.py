@@ -72,7 +72,14 @@ def _assert_sane(run: ex.ExtremeRun, u_bound: float, nu_range: tuple[float, floa
             (run.scan.nu_min, run.scan.nu_max)
     s = run.steps
     assert s.steps > 0 and np.all(s.deltaT > 0)
-    assert np.all(np.isfinite(s.velocity_iterations()))
+    from ektfoam.cases.read import dictionary
+
+    pimple = dictionary(run.case / "system" / "fvSolution").get("PIMPLE", {})
+    if pimple.get("momentumPredictor", True) in (False, "no", "off", "false"):
+        # no momentum solve (the collapse since issue 22): the pressure solves carry each step
+        assert np.all(np.isfinite(s.pressure_iterations()))
+    else:
+        assert np.all(np.isfinite(s.velocity_iterations()))
 
 
 def _bagnold_mean(theta: float, I: float) -> float:
@@ -386,7 +393,10 @@ def _column_checks(run: ex.ExtremeRun, nu_range) -> None:
 
 
 def test_column_tutorial_reference(column_reference):
-    _column_checks(column_reference, (1e-5, 10.0))
+    from ektfoam.cases.read import dictionary
+
+    coeffs = dictionary(column_reference.case / "constant" / "transportProperties")["granular"]["granularMuICoeffs"]
+    _column_checks(column_reference, (float(coeffs["nuMin"]), float(coeffs["nuMax"])))
 
 
 @pytest.mark.parametrize("name", ["column cap", "column additive",
@@ -405,7 +415,8 @@ def test_column_collapse_with_stiff_regularisation(column_reference, tmp_path, n
 
     ref, dep = cc.analyse(column_reference.case), cc.analyse(run.case)
     # a stiffer regularisation of the static zones changes the deposit little: the tutorial's
-    # nuMax 10 is already 1.5e3 nu_c (measured: runout 4e-4, height 5e-3 apart)
+    # nuMax 1000 is already 1.5e5 nu_c (before issue 22, with nuMax 10 = 1.5e3 nu_c: runout 4e-4,
+    # height 5e-3 apart)
     assert dep.runout == pytest.approx(ref.runout, rel=1e-2)
     assert dep.final_height == pytest.approx(ref.final_height, rel=2e-2)
     assert dep.runout > 1.0 and dep.final_height < 1.0       # it did collapse

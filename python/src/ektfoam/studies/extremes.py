@@ -842,6 +842,10 @@ def matrix(factor: float = 1e6) -> list[Spec]:
     viscosity at rest about ``factor`` times the typical one).
     """
     typ = typical_collapse_viscosity()
+    from ektfoam.cases.read import dictionary
+
+    tutorial = dictionary(TUTORIALS / "columnCollapse" / "constant" / "transportProperties")
+    nu_max = float(tutorial["granular"]["granularMuICoeffs"]["nuMax"])
     stiff_rest: dict[str, Any] = {
         "theta": 20.0,
         "end_time": 0.1,
@@ -854,7 +858,12 @@ def matrix(factor: float = 1e6) -> list[Spec]:
     out = [
         Spec("planeShear", "shear", "tutorial: from rest, I = 0.2, cap 1e2"),
         Spec("inclined 25", "inclined", "tutorial: 25 deg from rest, cap 1e-2, to steady state", theta=25.0),
-        Spec("column", "column", "tutorial a = 1, 8 cells, cap nuMax 10 (1.5e3 nu_c)", write_interval=0.0714),
+        Spec(
+            "column",
+            "column",
+            f"tutorial a = 1, 8 cells, cap nuMax {nu_max:g} ({nu_max / typ['nu']:.2g} nu_c)",
+            write_interval=0.0714,
+        ),
         # inclined plane at both ends of the steady range
         Spec("inclined 21.5", "inclined", "atan(mu_s) + 0.3 deg (I_theta = 0.042), to steady state", theta=21.5),
         Spec("inclined 21.5 step 4e-3", "inclined", "the same with maxDeltaT 4e-3", theta=21.5, controls=COARSE_STEP),

@@ -503,7 +503,7 @@ def rest_checks(case: Path, dep: Deposit, tol: dict[str, float], outdir: Path) -
         weight=tol["restWeight"],
         mu_s=rest.static_friction(case),
     )
-    rest.plot_rest([(case.name, hist)], outdir / "rest.png")
+    rest.plot_rest([(case.resolve().name, hist)], outdir / "rest.png")
     return [*checks, steady_check(dep, tol["steady"], tol["restWindow"])]
 
 

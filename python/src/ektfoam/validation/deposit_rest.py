@@ -411,9 +411,11 @@ def plot_rest(histories: Sequence[tuple[str, RestHistory]], path: Path) -> Path:
     ax[0, 0].axhline(1e-6, color="k", lw=0.8, ls="--")
     ax[0, 0].set_ylabel("kinetic energy / peak")
     ax[0, 1].axhline(1e-5, color="k", lw=0.8, ls="--")
-    ax[0, 1].set_ylabel(r"interior $|U| / \sqrt{g H_0}$ (solid median, dotted max)")
+    ax[0, 1].set_ylabel(r"interior $|U| / \sqrt{g H_0}$")
+    ax[0, 1].set_title("solid: median, dotted: max", fontsize=9)
     ax[1, 0].axhline(0.15, color="k", lw=0.8, ls="--")
-    ax[1, 0].set_ylabel(r"max column $|\bar\sigma_{yy} / (\rho g h/2) - 1|$ (dotted: $\bar p$)")
+    ax[1, 0].set_ylabel(r"max column $|\bar\sigma_{yy} / (\rho g h/2) - 1|$")
+    ax[1, 0].set_title(r"solid: $\sigma_{yy}$, dotted: $p$", fontsize=9)
     ax[1, 1].axhline(0.0, color="k", lw=0.8, ls="--")
     ax[1, 1].set_ylabel(r"min deep $p / (\rho g H_0)$")
     for a in ax.flat:
@@ -445,7 +447,7 @@ def run(args) -> int:
     ok = True
     for case in args.cases:
         hist = rest_history(case)
-        histories.append((case.name, hist))
+        histories.append((case.resolve().name, hist))
         print(f"{case}: deposit history (v0 = sqrt(g H0) = {hist.velocity_scale:.4g} m/s)")
         print(format_history(hist))
         checks = rest_checks(hist, window=args.window, mu_s=static_friction(case))

@@ -23,6 +23,8 @@ def _missing_openfoam() -> str | None:
     for app in ("blockMesh", "pimpleFoam"):
         if shutil.which(app) is None:
             return f"OpenFOAM application {app} not on PATH"
+    if shutil.which("granularInterFoam") is None:
+        return "the solver granularInterFoam is not built in FOAM_USER_APPBIN (run ./Allwmake)"
     libbin = os.environ.get("FOAM_USER_LIBBIN", "")
     if not (Path(libbin) / LIBRARY).is_file():
         return f"{LIBRARY} not built in FOAM_USER_LIBBIN={libbin!r} (run ./Allwmake)"

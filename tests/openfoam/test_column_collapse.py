@@ -1,9 +1,10 @@
 """The columnCollapse tutorial (interFoam, EKT mu(I)) through its Allrun, and its analysis.
 
-A copy of tutorials/columnCollapse at a = 1 and its 16 cells across the column, run to the
-tutorial's 24 sqrt(H0/g): the deposit within the experiments and at rest (issue 22), and the
-same case with the settings it shipped with before issue 22 (momentumPredictor yes, nuMax 10),
-which the rest checks must fail. The
+A copy of tutorials/columnCollapse at a = 1 and its 24 cells across the column, run to the
+tutorial's 24 sqrt(H0/g) with granularInterFoam's projection: the deposit within the experiments
+and at rest (issue 22), and the same case with interFoam's own pressure correction and the
+settings it shipped with before issue 22 (momentumPredictor yes, nuMax 10), which the rest
+checks must fail. The
 experimental numbers are the published fits worked out by hand here
 (Lube et al. 2005: 1.2 a; Lajeunesse et al. 2005 as quoted by Lagree et al. 2011: 1.8 a).
 The pure-analysis tests at the end need no OpenFOAM.
@@ -25,7 +26,7 @@ from ektfoam.validation.command import validate_case
 from ektfoam.validation.report import all_passed
 
 TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "columnCollapse"
-CELLS = 16
+CELLS = 24
 
 
 @pytest.fixture(scope="module")
@@ -42,7 +43,7 @@ def test_tutorial_deposit_within_experiments(collapsed):
     assert all(r["passed"] for r in rows.values()), rows
     runout = rows["runout (L - L0)/L0"]["simulated"]
     assert 0.75 * 1.2 <= runout <= 1.25 * 1.8
-    # volume: L0 H0 dz = 0.05 x 0.05 x (0.05/16)
+    # volume: L0 H0 dz = 0.05 x 0.05 x (0.05/24)
     assert rows["granular volume"]["reference"] == pytest.approx(0.05 * 0.05 * 0.05 / CELLS, rel=1e-9)
     dep = cc.analyse(collapsed)
     # the grains left the column and stopped: front beyond L0, the column lower than H0
@@ -53,13 +54,14 @@ def test_tutorial_deposit_within_experiments(collapsed):
 
 
 REST = ("deposit kinetic energy / peak", "deposit interior median speed", "deep deposit cells with p <= 0",
-        "column vertical stress / (rho g h/2)")
+        "column pressure / (rho g h/2)")
 
 
 def test_deposit_at_rest(collapsed):
     """Issue 22: over the last half the deposit is at rest (kinetic energy <= 1e-6 of its peak,
-    interior median <= 1e-5 sqrt(g H0)), its deep pressure positive, its columns' vertical
-    stress within 15 % of rho g h/2, and runout and height steady to 1 %."""
+    interior median <= 1e-5 sqrt(g H0)), its deep pressure positive, its columns' pressure
+    between Rankine's active and passive states of their weight, runout and height steady to
+    1 %, at most 0.2 % of the volume displaced."""
     rows = {r["quantity"]: r for r in json.loads((collapsed / "validation" / "results.json").read_text())}
     for q in (*REST, "runout and height change, last 50 %", "deposit change, last 50 %"):
         assert rows[q]["passed"], rows[q]
@@ -71,11 +73,13 @@ def test_deposit_at_rest(collapsed):
 
 
 def test_rest_checks_fail_with_the_momentum_predictor(openfoam, tmp_path):
-    """The collapse as shipped before issue 22 (momentumPredictor yes, nuMax 10, p_rgh solved to
-    1e-7, maxCo 0.5) does not come to rest: its pressure oscillates and goes negative in the
-    deposit. The checks must say so."""
+    """The collapse as shipped before issue 22 (interFoam's pressure correction with
+    momentumPredictor yes, nuMax 10, p_rgh solved to 1e-7, maxCo 0.5) does not come to rest: its
+    pressure oscillates and goes negative in the deposit. The checks must say so."""
     case = clone_case(TUTORIAL, tmp_path / "predictor")
-    set_entries(case / "system" / "fvSolution", {"PIMPLE/momentumPredictor": True, "solvers/p_rgh/tolerance": 1e-7,
+    set_entries(case / "system" / "fvSolution", {"PIMPLE/momentumPredictor": True,
+                                                  "PIMPLE/pressureCorrection": "diagonal",
+                                                  "PIMPLE/nCorrectors": 3, "solvers/p_rgh/tolerance": 1e-7,
                                                   'solvers/"pcorr.*"/tolerance': 1e-5})
     set_entries(case / "system" / "controlDict", {"maxCo": 0.5, "maxAlphaCo": 0.5})
     set_entries(case / "constant" / "transportProperties", {"granular/granularMuICoeffs/nuMax": 10})
@@ -86,7 +90,7 @@ def test_rest_checks_fail_with_the_momentum_predictor(openfoam, tmp_path):
     failed = {q for q in REST if not rows[q]["passed"]}
     assert failed == set(REST), rows
     # the model said why, once
-    log = (case / "log.interFoam").read_text()
+    log = (case / "log.granularInterFoam").read_text()
     assert log.count("has momentumPredictor on while the viscous Courant number") == 1
 
 
@@ -108,7 +112,7 @@ def test_bad_aspect_ratio_stops_allrun(openfoam, tmp_path):
     proc = subprocess.run(["./Allrun", "-aspect", "-1"], cwd=case, capture_output=True, text=True, timeout=60)
     assert proc.returncode != 0
     assert "need a > 0" in proc.stderr
-    assert not (case / "log.interFoam").exists()
+    assert not (case / "log.granularInterFoam").exists()
 
 
 # --- analysis without OpenFOAM ------------------------------------------------------------

@@ -1,19 +1,19 @@
-"""The columnCollapse3D tutorial (interFoam on a wedge, EKT mu(I)) through its Allrun.
+"""The columnCollapse3D tutorial (granularInterFoam on a wedge, EKT mu(I)) through its Allrun.
 
-A copy of tutorials/columnCollapse3D at a = 1 and its 16 cells across the column (1120 cells),
+A copy of tutorials/columnCollapse3D at a = 1 and its 24 cells across the column,
 run to 24 sqrt(H0/g), serial and on 2 processes: the deposit within the experiments and at rest
-(issue 22: kinetic energy, interior speed, deep pressure, vertical stress against the weight of
-the grains above, steady over the last half; ektfoam.validation.deposit_rest). The experimental numbers are the published fits worked out by
+(issue 22: kinetic energy, interior speed, deep pressure, the columns' pressure against the
+weight of the grains above, steady over the last half; ektfoam.validation.deposit_rest). The experimental numbers are the published fits worked out by
 hand (Lube et al. 2004: 1.24 a, 0.88 a^(1/6); Lajeunesse et al. 2004 as quoted by Staron &
 Hinch 2005: 2.0 a^(1/2), plateau 0.74); the volumes are those of the cylinder
 (pi R0^2 H0) and of its wedge (tan(2.5 deg) R0^2 H0). The front is where the thickness
-first falls below one grain diameter (frontGrains 1, d = 1 mm = 0.32 cell here).
+first falls below one grain diameter (frontGrains 1, d = 1 mm = 0.48 cell here).
 
 Serial = parallel: the decomposed run (method simple, 2 x 1 x 1, split along r) gives the
 serial deposit within TOL_PARALLEL. The two runs' linear solves differ in round-off (NOTES.md:
 1e-5 relative in a short transient); over the ~2300 steps of the collapse at 10 cells (before
 issue 22) this was measured at 1.1e-5 R0 on the runout, 2.4e-5 R0 on the height and 7e-7 on the
-volume. The tolerances: 1e-3 R0 on the front and the height (0.016 cell at 16 cells) and 1e-5 on
+volume. The tolerances: 1e-3 R0 on the front and the height (0.024 cell at 24 cells) and 1e-5 on
 the volume (the solver's own conservation error, 9e-6 at 16 cells).
 """
 from __future__ import annotations
@@ -33,9 +33,9 @@ from ektfoam.validation.command import validate_case
 from ektfoam.validation.report import all_passed
 
 TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "columnCollapse3D"
-CELLS = 16
+CELLS = 24
 R0 = H0 = 0.05
-TOL_PARALLEL = 1e-3   # on (L - R0)/R0 and H/R0 (fractions of R0): 0.016 cell at 16 cells
+TOL_PARALLEL = 1e-3   # on (L - R0)/R0 and H/R0 (fractions of R0): 0.024 cell at 24 cells
 TOL_PARALLEL_VOLUME = 1e-5
 
 
@@ -95,12 +95,17 @@ def test_deposit_at_rest(serial):
     """Issue 22: the deposit is at rest over the last half and carries the weight of its grains."""
     rows = _rows(serial)
     for q in ("deposit kinetic energy / peak", "deposit interior median speed", "deep deposit cells with p <= 0",
-              "column vertical stress / (rho g h/2)", "runout and height change, last 50 %",
+              "column pressure / (rho g h/2)", "runout and height change, last 50 %",
               "deposit change, last 50 %"):
         assert rows[q]["passed"], rows[q]
     assert rows["deposit kinetic energy / peak"]["tolerance"] == 1e-6
     assert rows["deposit interior median speed"]["tolerance"] == 1e-5
-    assert rows["column vertical stress / (rho g h/2)"]["tolerance"] == 0.15
+    # the pressure between Rankine's active and passive states on the axis, c = 2/sqrt(3):
+    # 1/(1 + c mu_s) .. 1/(1 - c mu_s) at mu_s = 0.3882 is 0.690 .. 1.813, centre 1.251
+    pressure = rows["column pressure / (rho g h/2)"]
+    assert pressure["tolerance"] == 1.0
+    assert pressure["reference"] == pytest.approx(0.5 * (1 / (1 + 0.3882 * 2 / 3**0.5) + 1 / (1 - 0.3882 * 2 / 3**0.5)),
+                                                  rel=1e-3)
     assert (serial / "validation" / "rest.png").stat().st_size > 10_000
 
 
@@ -143,4 +148,4 @@ def test_bad_wedge_angle_stops_allrun(openfoam, tmp_path):
     proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True, timeout=60)
     assert proc.returncode != 0
     assert "0 < wedgeAngle <= 10" in proc.stderr
-    assert not (case / "log.interFoam").exists()
+    assert not (case / "log.granularInterFoam").exists()

@@ -118,7 +118,11 @@ def test_checks_pass_at_rest_and_fail_on_motion_and_negative_pressure(tmp_path):
     col = rest.RestHistory(case, [rest.rest_state(case, t) for t in ("0.1", "0.2", "0.3")], 0.2, 0.05)
     checks = {c.quantity: c for c in rest.rest_checks(col, window=0.5, mu_s=0.38)}
     assert all(c.passed for c in checks.values()), checks
-    assert "Rankine active state at mu_s = 0.38: 0.725" in checks["column vertical stress / (rho g h/2)"].note
+    # a lithostatic column sits inside Rankine's band: 1/(1 + 0.38) = 0.725 .. 1/(1 - 0.38) = 1.613
+    pressure = checks["column pressure / (rho g h/2)"]
+    assert "admissible band [0.725, 1.61]" in pressure.note
+    assert pressure.reference == pytest.approx(0.5 * (1 / 1.38 + 1 / 0.62))
+    assert pressure.error == pytest.approx(abs(1 - pressure.reference) / (0.5 * (1 / 0.62 - 1 / 1.38)), rel=1e-9)
 
     # the same history with the last time still moving slowly and a negative deep pressure
     U_slow = np.zeros((n, 3))
@@ -133,9 +137,23 @@ def test_checks_pass_at_rest_and_fail_on_motion_and_negative_pressure(tmp_path):
     assert not bad["deposit kinetic energy / peak"].passed
     assert bad["deposit interior median speed"].error == pytest.approx(5e-3, rel=1e-9)
     assert not bad["deep deposit cells with p <= 0"].passed
-    # column 0 lost (3.5 rho g dx + 50) dx of its depth sum, of rho g (4 dx)^2 / 2
+    # column 0 lost (3.5 rho g dx + 50) dx of its depth sum, of rho g (4 dx)^2 / 2; without mu_s
+    # the band is 1 -/+ 0.15, so the error is that loss in units of 0.15
     expect = (RHO * G * 3.5 * DX + 50.0) * DX / (0.5 * RHO * G * (4 * DX) ** 2)
-    assert bad["column vertical stress / (rho g h/2)"].error == pytest.approx(expect, rel=1e-9)
+    pressure = bad["column pressure / (rho g h/2)"]
+    assert pressure.error == pytest.approx(expect / 0.15, rel=1e-9)
+    assert pressure.simulated == pytest.approx(1 - expect, rel=1e-9)
+    assert pressure.passed == (expect <= 0.15)
+
+
+def test_pressure_band_by_hand():
+    # plane strain: 1/(1 + mu), 1/(1 - mu); on an axis of revolution c = 2/sqrt(3)
+    assert rest.pressure_band(0.5) == pytest.approx((2 / 3, 2.0))
+    c = 2 / math.sqrt(3)
+    assert rest.pressure_band(0.3, axisymmetric=True) == pytest.approx((1 / (1 + 0.3 * c), 1 / (1 - 0.3 * c)))
+    # no yield, or one the passive state cannot hold (c mu_s >= 1): 1 -/+ weight
+    assert rest.pressure_band(None, weight=0.2) == pytest.approx((0.8, 1.2))
+    assert rest.pressure_band(0.9, axisymmetric=True) == pytest.approx((0.85, 1.15))
 
 
 def test_rankine_active_ratio_by_hand():

@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from ektfoam.cases.clone import clone_case
+from ektfoam.cases.read import dictionary
 from ektfoam.errors import CommandError
 from ektfoam.studies import TUTORIALS
 from ektfoam.validation import column_collapse as cc
@@ -108,7 +109,8 @@ def run_one(src: Path, dst: Path, a: float, cells: int | None, parallel: bool = 
         out.cells = _ncells(dst)
         f = np.asarray(dep.front)
         out.back_cells = float(np.max(np.maximum.accumulate(f) - f) / dep.column.dx)
-        solver_log = dst / "log.interFoam"
+        app = str(dictionary(dst / "system" / "controlDict").get("application", "interFoam"))
+        solver_log = dst / f"log.{app}"
         if solver_log.is_file():
             out.steps = solver_log.read_text(errors="replace").count("\nTime = ")
     except (FileNotFoundError, ValueError) as exc:

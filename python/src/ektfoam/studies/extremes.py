@@ -495,7 +495,7 @@ def column_case(
 
     p = dictionary(params)
     set_entries(params, {"endTime": 0})
-    prepare_with_allrun(case, ["-cells", str(cells)], "interFoam")
+    prepare_with_allrun(case, ["-cells", str(cells)], collapse_application())
     col = dictionary(case / "constant" / "column")
     t0 = float(col["timeScale"])
     set_entries(
@@ -564,7 +564,14 @@ class Spec:
 
     @property
     def application(self) -> str:
-        return "interFoam" if self.kind == "column" else "pimpleFoam"
+        return collapse_application() if self.kind == "column" else "pimpleFoam"
+
+
+def collapse_application() -> str:
+    """The column collapse tutorial's solver (its controlDict's ``application``)."""
+    from ektfoam.cases.read import dictionary
+
+    return str(dictionary(TUTORIALS / "columnCollapse" / "system" / "controlDict")["application"])
 
 
 def build_case(spec: Spec, dst: Path) -> Path:

@@ -12,21 +12,24 @@ Writes into ``--output``: ``rest_study.md`` (the table), ``rest_study.json``,
 ``rest_study.png`` (energy, speed, stress histories) and ``rest_deposits.png`` (the final
 deposits). The built-in variants (``--variants``, default all but ``outer``):
 
-=================  ===========================================================================
-``shipped``        the tutorial before issue 22: momentumPredictor yes, nuMax 10, p_rgh solved
-                   to 1e-7 (pcorr 1e-5), maxCo and maxAlphaCo 0.5
-``predictor``      the tutorial with momentumPredictor yes
-``nuMax10``        the tutorial with nuMax 10
-``tolerance``      the tutorial with p_rgh solved to 1e-7 (pcorr 1e-5)
-``Co0.5``          the tutorial with maxCo and maxAlphaCo 0.5
-``cure``           the tutorial as it is (momentumPredictor no, nuMax 1000, p_rgh 1e-12, Co 0.05)
-``nuMax1e4``       the cure with nuMax 1e4 (the cap one order of magnitude up)
-``BarkerGray``     the cure with lowIRegularisation BarkerGray
-``mixture``        the cure with interface mixture (interFoam's own viscosity mixture)
-``JFP``            the cure with law JopForterrePouliquen at Lagree et al.'s (0.32, 0.6, 0.4)
-``outer``          momentumPredictor yes, nuMax 10, 20 outer correctors with residual control,
-                   p_rgh relaxed 0.3, U 0.7 (about 20 x the cost)
-=================  ===========================================================================
+===================  =========================================================================
+``shipped``          the tutorial before issue 22: momentumPredictor yes, nuMax 10, p_rgh solved
+                     to 1e-7 (pcorr 1e-5), maxCo and maxAlphaCo 0.5
+``predictor``        the tutorial with momentumPredictor yes
+``nuMax10``          the tutorial with nuMax 10
+``tolerance``        the tutorial with p_rgh solved to 1e-7 (pcorr 1e-5)
+``Co0.5``            the tutorial with maxCo and maxAlphaCo 0.5
+``cure``             the tutorial as it is (momentumPredictor no, nuMax 1000, p_rgh 1e-12, Co 0.05)
+``nuMax1e4``         the cure with nuMax 1e4 (the cap one order of magnitude up)
+``BarkerGray``       the cure with lowIRegularisation BarkerGray
+``mixture``          the cure with interface mixture (interFoam's own viscosity mixture)
+``JFP``              the cure with law JopForterrePouliquen at Lagree et al.'s (0.32, 0.6, 0.4)
+``projection``       granularInterFoam (src/solvers): momentumPredictor yes, pressureCorrection
+                     projection, nCorrectors 1, maxCo and maxAlphaCo 0.1
+``projectionCo0.5``  the same at maxCo and maxAlphaCo 0.5
+``outer``            momentumPredictor yes, nuMax 10, 20 outer correctors with residual control,
+                     p_rgh relaxed 0.3, U 0.7 (about 20 x the cost)
+===================  =========================================================================
 """
 
 from __future__ import annotations
@@ -59,6 +62,14 @@ _CD = "system/controlDict"
 _OLD_TOLERANCE = {"solvers/p_rgh/tolerance": 1e-7, 'solvers/"pcorr.*"/tolerance': 1e-5}
 _OLD_STEP = {"maxCo": 0.5, "maxAlphaCo": 0.5}
 
+#: granularInterFoam's projection: the implicit predictor and one dt/rho correction
+_PROJECTION = {
+    "PIMPLE/momentumPredictor": True,
+    "PIMPLE/pressureCorrection": "projection",
+    "PIMPLE/nCorrectors": 1,
+}
+_PROJECTION_STEP = {"maxCo": 0.1, "maxAlphaCo": 0.1}
+
 #: variant -> {dictionary file (case-relative): {entry: value}}
 VARIANTS: dict[str, dict[str, dict[str, Any]]] = {
     "shipped": {
@@ -82,6 +93,8 @@ VARIANTS: dict[str, dict[str, dict[str, Any]]] = {
             f"{_COEFFS}/I_0": 0.4,
         }
     },
+    "projection": {_FS: _PROJECTION, _CD: {"application": "granularInterFoam", **_PROJECTION_STEP}},
+    "projectionCo0.5": {_FS: _PROJECTION, _CD: {"application": "granularInterFoam", **_OLD_STEP}},
     "outer": {
         _FS: {
             "PIMPLE/momentumPredictor": True,

@@ -28,8 +28,9 @@ Checks (tolerances from ``system/ektValidation``):
                 run, ``sum |h(t_end) - h(t_start)| dx / sum h dx``
 ``rest*``       over the last ``restWindow``: kinetic energy / peak (``restEnergy``), interior
                 median speed / sqrt(g H0) (``restSpeed``), no deep cell with ``p <= 0``, the
-                depth-averaged vertical stress of each column within ``restWeight`` of
-                ``rho g h/2`` (:mod:`.deposit_rest`)
+                depth-averaged pressure of each column between Rankine's active and passive
+                states of the weight above, ``[1/(1 + mu_s), 1/(1 - mu_s)] rho g h/2``
+                (``1 -/+ restWeight`` for a law without ``mu_s``; :mod:`.deposit_rest`)
 ``steady``      relative change of the runout and the height over the last ``restWindow``
 ``mass``        relative change of the granular volume (log: ``volIntegrate(alpha)``)
 (domain)        the front stays two cells away from the far wall

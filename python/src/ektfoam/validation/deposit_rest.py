@@ -50,6 +50,7 @@ __all__ = [
     "rest_state",
     "rest_history",
     "rest_checks",
+    "pressure_band",
     "plot_rest",
     "format_history",
     "static_friction",
@@ -285,6 +286,23 @@ def rest_history(case: str | Path, *, axisymmetric: bool | None = None, **option
     return RestHistory(case, states, math.sqrt(g * col.H0), col.time_scale, axis)
 
 
+def pressure_band(mu_s: float | None, axisymmetric: bool = False, weight: float = 0.15) -> tuple[float, float]:
+    """The admissible range of a static column's pressure, ``mean p / (rho g h/2)``.
+
+    A frictional heap at rest carries its weight in ``sigma_yy``; its horizontal stress
+    ``sigma_xx = K sigma_yy`` may lie anywhere between Rankine's active and passive states, where
+    the stress ratio reaches the yield ``mu_s``: ``K`` in ``[(1 - c mu_s)/(1 + c mu_s),
+    (1 + c mu_s)/(1 - c mu_s)]`` (``c = 1`` in plane strain, ``2/sqrt(3)`` on an axis of
+    revolution, as in :func:`rest_checks`), so the pressure ``p = sigma_yy (1 + K)/2`` of a column
+    whose vertical stress is its weight lies in ``[1/(1 + c mu_s), 1/(1 - c mu_s)]`` of it. Without
+    a yield (``mu_s`` None, or ``c mu_s >= 1``) the band is ``1 -/+ weight``.
+    """
+    c = 2 / math.sqrt(3) if axisymmetric else 1.0
+    if mu_s is None or not 0 < c * mu_s < 1:
+        return (1 - weight, 1 + weight)
+    return (1 / (1 + c * mu_s), 1 / (1 - c * mu_s))
+
+
 def rest_checks(
     hist: RestHistory,
     *,
@@ -299,12 +317,14 @@ def rest_checks(
     - kinetic energy: its maximum over the window, / its peak over the run, <= ``energy``;
     - interior median speed: its maximum over the window, / sqrt(g H0), <= ``speed``;
     - deep cells with ``p <= 0``: none, at every written time of the window;
-    - column vertical stress: max over the window and the deposit columns of
-      ``|mean sigma_yy / (rho g h/2) - 1|`` <= ``weight``.
+    - column pressure: over the window and the deposit columns, ``mean p / (rho g h/2)`` inside
+      the band of a frictional column at rest, :func:`pressure_band` (``mu_s``, else
+      ``1 -/+ weight``), measured in half-bands (<= 1 passes).
 
-    The note of the last check gives the pressure of the same columns, ``mean p / (rho g h/2)``,
-    and ``p / sigma_yy`` under the summit beside Rankine's active value ``1 / (1 + c mu_s)``
-    (``c = 1`` plane strain, ``2/sqrt(3)`` on the axis of revolution) when ``mu_s`` is given.
+    The note of the last check gives the worst columns' ratios, the deviation from the
+    lithostatic mean itself (``|ratio - 1|``) and the vertical stress ``sigma_yy = p - 2 rho nu
+    dv/dy`` of the same columns (a diagnostic only: under a projection pressure correction the
+    written velocity is not the one whose viscous stress balanced the weight).
     """
     E = hist.array("kinetic_energy")
     late = hist.late(window)
@@ -315,22 +335,32 @@ def rest_checks(
     v_ratio = float(np.nanmax(med) / hist.velocity_scale) if np.isfinite(med).any() else math.nan
     bad = hist.array("deep_nonpositive")[late]
     pmin = float(np.nanmin(hist.array("deep_p_min")[late]))
-    serr = hist.array("column_s_error")[late]
-    worst = hist.states[int(np.nonzero(late)[0][int(np.nanargmax(serr))])] if np.isfinite(serr).any() else None
+    lo, hi = pressure_band(mu_s, hist.axisymmetric, weight)
+    centre, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+    states = [s for s, w in zip(hist.states, late) if w]
+    errs = np.array(
+        [np.max(np.abs(s.column_p_ratio - centre)) / half if s.column_p_ratio.size else math.nan for s in states]
+    )
     air = float(np.nanmax(hist.array("air_max_speed")[late]))
-    if worst is None:
+    band = (
+        f"[{lo:.3g}, {hi:.3g}] (Rankine active .. passive at mu_s = {mu_s:.4g})"
+        if mu_s is not None and (lo, hi) != (1 - weight, 1 + weight)
+        else f"1 -/+ {weight:g} (no yield stress ratio)"
+    )
+    if not np.isfinite(errs).any():
+        err = worst_ratio = math.nan
         stress_note = "no deposit column"
     else:
-        lo, hi = worst.column_s_ratio_range
+        worst = states[int(np.nanargmax(errs))]
+        err = float(np.nanmax(errs))
+        worst_ratio = float(worst.column_p_ratio[int(np.argmax(np.abs(worst.column_p_ratio - centre)))])
         plo, phi = worst.column_p_ratio_range
+        slo, shi = worst.column_s_ratio_range
         stress_note = (
-            f"sigma_yy = p - 2 rho nu dv/dy, depth-averaged over each column (h >= 2 cells), worst written time "
-            f"of {when}: ratios {lo:.3g} .. {hi:.3g}; the pressure p of the same columns: {plo:.3g} .. {phi:.3g}; "
-            f"p / sigma_yy under the summit {worst.summit_p_over_s:.3g}"
+            f"mean p / (rho g h/2) over each column (h >= 2 cells), worst written time of {when}: "
+            f"{plo:.3g} .. {phi:.3g} (lithostatic to {worst.column_p_error:.3g}); admissible band {band}; "
+            f"sigma_yy of the same columns {slo:.3g} .. {shi:.3g}"
         )
-        if mu_s is not None:
-            c = 2 / math.sqrt(3) if hist.axisymmetric else 1.0
-            stress_note += f" (Rankine active state at mu_s = {mu_s:.4g}: {1 / (1 + c * mu_s):.3g})"
     return [
         Check(
             "deposit kinetic energy / peak",
@@ -360,11 +390,12 @@ def rest_checks(
             note=f"cells under > 2 cells of grains, worst written time of {when}; min p {pmin:.4g} Pa",
         ),
         Check(
-            "column vertical stress / (rho g h/2)",
-            float(np.nanmax(serr)) if np.isfinite(serr).any() else math.nan,
-            0.0,
-            float(np.nanmax(serr)) if np.isfinite(serr).any() else math.nan,
-            weight,
+            "column pressure / (rho g h/2)",
+            worst_ratio,
+            centre,
+            err,
+            1.0,
+            unit="half-bands",
             note=stress_note,
         ),
     ]

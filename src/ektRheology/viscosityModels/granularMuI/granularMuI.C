@@ -554,7 +554,20 @@ void Foam::viscosityModels::granularMuI::checkMomentumPredictor
             true
         )
     );
-    if (predictor)
+    // granularInterFoam's projection (its default) is the cure, not the trouble
+    const word application
+    (
+        U_.time().controlDict().lookupOrDefault<word>("application", word::null)
+    );
+    const word correction
+    (
+        solution.subDict("PIMPLE").lookupOrDefault<word>
+        (
+            "pressureCorrection",
+            application == "granularInterFoam" ? "projection" : "diagonal"
+        )
+    );
+    if (predictor && correction != "projection")
     {
         warnedPredictor_ = true;
         WarningInFunction
@@ -567,7 +580,8 @@ void Foam::viscosityModels::granularMuI::checkMomentumPredictor
             << " overshoot the implicit predictor's velocity. On the column"
             << " collapse the deposit's pressure oscillated and went negative"
             << " and the heap never came to rest (docs/rest.md). If this case"
-            << " must come to rest, set 'momentumPredictor no;'." << endl;
+            << " must come to rest, run granularInterFoam (pressureCorrection"
+            << " projection) or set 'momentumPredictor no;'." << endl;
     }
 }
 

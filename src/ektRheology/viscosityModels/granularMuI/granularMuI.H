@@ -64,8 +64,9 @@ Description
     the cells at pMin and the largest viscous Courant number of the
     granular region, nu dt sum_f(|S_f| delta_f)/V, summed or maximised over
     processors; and a warning, once a run, when the solver's PIMPLE
-    dictionary has momentumPredictor on while that number exceeds 1 (the
-    column collapse did not come to rest so: docs/rest.md).  Constants are computed once, when the
+    dictionary has momentumPredictor on while that number exceeds 1 and the
+    pressure correction is interFoam's (the column collapse did not come to
+    rest so: docs/rest.md; granularInterFoam's projection is exempt).  Constants are computed once, when the
     dictionary is read (EKTtable builds its table then).
 
     In interFoam the model is the granular phase's (its nu field is named

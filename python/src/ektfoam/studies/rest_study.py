@@ -13,22 +13,24 @@ Writes into ``--output``: ``rest_study.md`` (the table), ``rest_study.json``,
 deposits). The built-in variants (``--variants``, default all but ``outer``):
 
 ===================  =========================================================================
-``shipped``          the tutorial before issue 22: momentumPredictor yes, nuMax 10, p_rgh solved
-                     to 1e-7 (pcorr 1e-5), maxCo and maxAlphaCo 0.5
-``predictor``        the tutorial with momentumPredictor yes
-``nuMax10``          the tutorial with nuMax 10
-``tolerance``        the tutorial with p_rgh solved to 1e-7 (pcorr 1e-5)
-``Co0.5``            the tutorial with maxCo and maxAlphaCo 0.5
-``cure``             the tutorial as it is (momentumPredictor no, nuMax 1000, p_rgh 1e-12, Co 0.05)
+``shipped``          the tutorial before issue 22: interFoam, momentumPredictor yes, nuMax 10,
+                     p_rgh solved to 1e-7 (pcorr 1e-5), maxCo and maxAlphaCo 0.5
+``predictorFree``    issue 22's first cure: interFoam, momentumPredictor no (3 correctors),
+                     nuMax 1000, p_rgh to 1e-12, maxCo 0.05
+``predictor``        predictorFree with momentumPredictor yes
+``nuMax10``          predictorFree with nuMax 10
+``tolerance``        predictorFree with p_rgh solved to 1e-7 (pcorr 1e-5)
+``freeCo0.5``        predictorFree with maxCo and maxAlphaCo 0.5
+``freeJFP``          predictorFree with law JopForterrePouliquen at Lagree et al.'s (0.32, 0.6, 0.4)
+``cure``             the tutorial as it is: granularInterFoam's projection (momentumPredictor
+                     yes, one correction), nuMax 1000, maxCo 0.1
+``Co0.5``            the cure with maxCo and maxAlphaCo 0.5
 ``nuMax1e4``         the cure with nuMax 1e4 (the cap one order of magnitude up)
 ``BarkerGray``       the cure with lowIRegularisation BarkerGray
 ``mixture``          the cure with interface mixture (interFoam's own viscosity mixture)
 ``JFP``              the cure with law JopForterrePouliquen at Lagree et al.'s (0.32, 0.6, 0.4)
-``projection``       granularInterFoam (src/solvers): momentumPredictor yes, pressureCorrection
-                     projection, nCorrectors 1, maxCo and maxAlphaCo 0.1
-``projectionCo0.5``  the same at maxCo and maxAlphaCo 0.5
-``outer``            momentumPredictor yes, nuMax 10, 20 outer correctors with residual control,
-                     p_rgh relaxed 0.3, U 0.7 (about 20 x the cost)
+``outer``            predictorFree with momentumPredictor yes, nuMax 10, 20 outer correctors
+                     with residual control, p_rgh relaxed 0.3, U 0.7 (about 20 x the cost)
 ===================  =========================================================================
 """
 
@@ -61,42 +63,49 @@ _CD = "system/controlDict"
 #: the solver settings of the tutorial before issue 22 (with the predictor: _OLD_SOLVE)
 _OLD_TOLERANCE = {"solvers/p_rgh/tolerance": 1e-7, 'solvers/"pcorr.*"/tolerance': 1e-5}
 _OLD_STEP = {"maxCo": 0.5, "maxAlphaCo": 0.5}
-
-#: granularInterFoam's projection: the implicit predictor and one dt/rho correction
-_PROJECTION = {
-    "PIMPLE/momentumPredictor": True,
-    "PIMPLE/pressureCorrection": "projection",
-    "PIMPLE/nCorrectors": 1,
+#: the first cure of issue 22: interFoam without the momentum predictor, its three correctors
+#: carrying the viscous coupling, p_rgh to 1e-12, Co 0.05 (the diagnosis variants build on it)
+_FREE_FS = {
+    "PIMPLE/momentumPredictor": False,
+    "PIMPLE/pressureCorrection": "diagonal",
+    "PIMPLE/nCorrectors": 3,
+    "solvers/p_rgh/tolerance": 1e-12,
 }
-_PROJECTION_STEP = {"maxCo": 0.1, "maxAlphaCo": 0.1}
+_FREE_CD = {"application": "interFoam", "maxCo": 0.05, "maxAlphaCo": 0.05}
+
+
+def _free(fs: dict[str, Any] | None = None, cd: dict[str, Any] | None = None, tp: dict[str, Any] | None = None):
+    """The predictor-free settings with some entries changed."""
+    out: dict[str, dict[str, Any]] = {_FS: {**_FREE_FS, **(fs or {})}, _CD: {**_FREE_CD, **(cd or {})}}
+    if tp:
+        out[_TP] = tp
+    return out
+
+
+_JFP = {
+    f"{_COEFFS}/law": "JopForterrePouliquen",
+    f"{_COEFFS}/mu_s": 0.32,
+    f"{_COEFFS}/mu_2": 0.6,
+    f"{_COEFFS}/I_0": 0.4,
+}
 
 #: variant -> {dictionary file (case-relative): {entry: value}}
 VARIANTS: dict[str, dict[str, dict[str, Any]]] = {
-    "shipped": {
-        _FS: {"PIMPLE/momentumPredictor": True, **_OLD_TOLERANCE},
-        _TP: {f"{_COEFFS}/nuMax": 10},
-        _CD: _OLD_STEP,
-    },
-    "predictor": {_FS: {"PIMPLE/momentumPredictor": True}},
-    "nuMax10": {_TP: {f"{_COEFFS}/nuMax": 10}},
-    "tolerance": {_FS: _OLD_TOLERANCE},
-    "Co0.5": {_CD: _OLD_STEP},
+    "shipped": _free({"PIMPLE/momentumPredictor": True, **_OLD_TOLERANCE}, _OLD_STEP, {f"{_COEFFS}/nuMax": 10}),
+    "predictorFree": _free(),
+    "predictor": _free({"PIMPLE/momentumPredictor": True}),
+    "nuMax10": _free(tp={f"{_COEFFS}/nuMax": 10}),
+    "tolerance": _free(_OLD_TOLERANCE),
+    "freeCo0.5": _free(cd=_OLD_STEP),
+    "freeJFP": _free(tp=_JFP),
     "cure": {},
+    "Co0.5": {_CD: _OLD_STEP},
     "nuMax1e4": {_TP: {f"{_COEFFS}/nuMax": 1e4}},
     "BarkerGray": {_TP: {f"{_COEFFS}/lowIRegularisation": "BarkerGray"}},
     "mixture": {_TP: {f"{_COEFFS}/interface": "mixture"}},
-    "JFP": {
-        _TP: {
-            f"{_COEFFS}/law": "JopForterrePouliquen",
-            f"{_COEFFS}/mu_s": 0.32,
-            f"{_COEFFS}/mu_2": 0.6,
-            f"{_COEFFS}/I_0": 0.4,
-        }
-    },
-    "projection": {_FS: _PROJECTION, _CD: {"application": "granularInterFoam", **_PROJECTION_STEP}},
-    "projectionCo0.5": {_FS: _PROJECTION, _CD: {"application": "granularInterFoam", **_OLD_STEP}},
-    "outer": {
-        _FS: {
+    "JFP": {_TP: _JFP},
+    "outer": _free(
+        {
             "PIMPLE/momentumPredictor": True,
             "PIMPLE/nOuterCorrectors": 20,
             "PIMPLE/outerCorrectorResidualControl": {
@@ -105,11 +114,11 @@ VARIANTS: dict[str, dict[str, dict[str, Any]]] = {
             },
             "relaxationFactors": {"fields": {"p_rgh": 0.3}, "equations": {"U": 0.7, "UFinal": 1}},
         },
-        _TP: {f"{_COEFFS}/nuMax": 10},
-    },
+        tp={f"{_COEFFS}/nuMax": 10},
+    ),
 }
 #: the JFP variant's law has no e_n, mu_p: they are removed from the coefficients
-_REMOVE = {"JFP": {_TP: [f"{_COEFFS}/e_n", f"{_COEFFS}/mu_p"]}}
+_REMOVE = {v: {_TP: [f"{_COEFFS}/e_n", f"{_COEFFS}/mu_p"]} for v in ("JFP", "freeJFP")}
 
 
 @dataclass
@@ -187,8 +196,7 @@ def measure(out: RestRun) -> RestRun:
     return out
 
 
-def _one(src: Path, outdir: Path, variant: str, cells: int, aspect: float) -> RestRun:
-    base = prepare(src, outdir / "sources" / variant, variant)
+def _one(base: Path, outdir: Path, variant: str, cells: int, aspect: float) -> RestRun:
     dst = outdir / f"{variant}_{cells}"
     r = run_one(base, dst, aspect, cells)
     out = RestRun(variant, cells, str(dst), r.returncode, r.wall_time, r.steps, message=r.message)
@@ -207,9 +215,11 @@ def study(
         if v not in VARIANTS:
             raise CommandError(f"--variants {v}: not one of {sorted(VARIANTS)}")
     todo = [(v, n) for v in variants for n in cells]
+    # one source per variant, before the runs (two meshes of a variant must not clone it at once)
+    bases = {v: prepare(src, outdir / "sources" / v, v) for v in variants}
     results: dict[tuple[str, int], RestRun] = {}
     with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool, tqdm(total=len(todo), desc="rest study") as bar:
-        futures = {pool.submit(_one, src, outdir, v, n, aspect): (v, n) for v, n in todo}
+        futures = {pool.submit(_one, bases[v], outdir, v, n, aspect): (v, n) for v, n in todo}
         for fut in as_completed(futures):
             results[futures[fut]] = fut.result()
             bar.update(1)

@@ -120,8 +120,11 @@ def inclined_result(openfoam, repo_root, tmp_path_factory):
 def collapse_result(openfoam, repo_root, tmp_path_factory):
     case = tmp_path_factory.mktemp("advise") / "columnCollapse"
     shutil.copytree(repo_root / "tutorials" / "columnCollapse", case)
-    proc = subprocess.run(["./Allrun", "-cells", "12"], cwd=case, capture_output=True, text=True)  # as test_column_collapse.py
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    # 12 cells: coarser than the tutorial's validated 24 (at 12 its rest checks fail, the free
+    # surface's one-cell layer creeps, docs/rest.md); advise needs the flow, not the checks
+    proc = subprocess.run(["./Allrun", "-cells", "12"], cwd=case, capture_output=True, text=True)
+    log = case / "log.granularInterFoam"
+    assert log.is_file() and log.read_text().rstrip().endswith("End"), proc.stdout[-3000:] + proc.stderr[-3000:]
     return case
 
 
@@ -148,8 +151,11 @@ def test_advise_column_collapse_mid_flow(collapse_result, accuracy):
     """Mid-collapse (the front running): interFoam, p in Pa, granular cells only."""
     from foamlib import FoamCase
 
-    times = [t.name for t in FoamCase(collapse_result)]
-    mid = times[len(times) // 4]
+    from ektfoam.cases.read import dictionary
+
+    # 2 sqrt(H0/g): the front running (it stops by 5)
+    t2 = 2 * float(dictionary(collapse_result / "constant" / "column")["timeScale"])
+    mid = min((t.name for t in FoamCase(collapse_result)), key=lambda name: abs(float(name) - t2))
     a = advise(collapse_result, accuracy=accuracy, time=mid)
     I = _visited_I(collapse_result, mid, phase="granular")
     assert a.granular_cells == I.size > 0

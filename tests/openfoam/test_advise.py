@@ -264,3 +264,14 @@ def test_advise_refuses_a_tolerance_the_study_lacks(plane_shear_result):
     r = subprocess.run([sys.executable, "-m", "ektfoam.cli", "advise", str(plane_shear_result),
                         "--nonlocal-tolerance", "0.2"], capture_output=True, text=True)
     assert r.returncode == 2 and "--nonlocal-tolerance" in r.stderr and "0.01, 0.05, 0.1" in r.stderr
+
+
+def test_advise_column_collapse_at_rest_counts_the_cap(collapse_result):
+    """At the end the heap is at rest and advise says how much of it the cap holds (issue 22
+    noted that it said "0 cells at rest (I = 0)" about a static heap). Under the projection the
+    corrector's 1e-6 m/s leave strain rates of ~1e-4 1/s, so most static cells sit just below the
+    cap (21 % at it, 12 cells, measured), where the predictor-free scheme had 78 %."""
+    a = advise(collapse_result)
+    assert a.regularisation["kind"] == "cap"
+    assert 0.05 * a.granular_cells < a.regularisation["cells_at_cap"] < a.granular_cells
+    assert f"{a.regularisation['cells_at_cap']} held static at the cap" in format_advice(a)

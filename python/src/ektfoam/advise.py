@@ -479,7 +479,12 @@ def format_advice(a: Advice) -> str:
         "what the scene visits",
         f"  inertial number I   {g(a.I_range[0])} .. {g(a.I_range[1])}   "
         f"(1% {g(a.I_percentiles['p1'])}, median {g(a.I_percentiles['p50'])}, 99% {g(a.I_percentiles['p99'])}); "
-        f"{a.cells_I_zero} cells at rest (I = 0)",
+        f"{a.cells_I_zero} cells with I = 0"
+        + (
+            f", {a.regularisation['cells_at_cap']} held static at the cap (nu = nuMax: a heap at rest is there)"
+            if "cells_at_cap" in a.regularisation
+            else ""
+        ),
         f"  pressure [Pa]       {g(a.p_range_Pa[0])} .. {g(a.p_range_Pa[1])}   ({a.cells_p_floored} cells below pMin)",
         f"  strain rate [1/s]   {g(a.strain_rate_range[0])} .. {g(a.strain_rate_range[1])}",
         "",

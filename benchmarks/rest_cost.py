@@ -14,8 +14,9 @@ recorded before and after each mesh: the machine must be quiet (no other solver)
 figures to mean anything.
 
     . bin/ektfoam-env && python benchmarks/rest_cost.py --cells 16 32 --repeats 3 \\
-        --json benchmarks/results/rest_cost.json
-    python benchmarks/rest_cost.py --cells 64 --repeats 1 --variants predictorFree cure
+        --variants shipped cure --json benchmarks/results/rest_cost.json
+    python benchmarks/rest_cost.py --cells 64 --repeats 1 --variants shipped cure \\
+        --json benchmarks/results/rest_cost_64.json
 """
 
 from __future__ import annotations

@@ -190,7 +190,8 @@ def measure(out: RestRun) -> RestRun:
         "energy": list(E / E.max()),
         "median_speed": list(hist.array("median_speed") / hist.velocity_scale),
         "max_speed": list(hist.array("max_speed") / hist.velocity_scale),
-        "stress_error": list(hist.array("column_s_error")),
+        "pressure_min": [st.column_p_ratio_range[0] for st in hist.states],
+        "pressure_max": [st.column_p_ratio_range[1] for st in hist.states],
         "deep_p_min": list(hist.array("deep_p_min")),
     }
     return out
@@ -280,15 +281,19 @@ def plot(runs: list[RestRun], outdir: Path) -> list[Path]:
         h, label = r.history, f"{r.variant} {r.cells}"
         (line,) = ax[0, 0].semilogy(h["t"], h["energy"], label=label)
         ax[0, 1].semilogy(h["t"], h["median_speed"], color=line.get_color())
-        ax[1, 0].semilogy(h["t"], np.maximum(h["stress_error"], 1e-4), color=line.get_color())
+        ax[1, 0].plot(h["t"], h["pressure_min"], color=line.get_color())
+        ax[1, 0].plot(h["t"], h["pressure_max"], ":", color=line.get_color())
         ax[1, 1].plot(h["t"], h["deep_p_min"], color=line.get_color())
     ax[0, 0].set_ylabel("kinetic energy (alpha >= 0.5) / peak")
     ax[0, 1].set_ylabel(r"interior median $|U| / \sqrt{g H_0}$")
-    ax[1, 0].set_ylabel(r"max column $|\bar\sigma_{yy} / (\rho g h / 2) - 1|$")
+    ax[1, 0].set_ylabel(r"column $\bar p / (\rho g h / 2)$ (solid min, dotted max)")
     ax[1, 1].set_ylabel("min p of the deep cells [Pa]")
     ax[1, 1].set_yscale("symlog", linthresh=10)
-    for a, lim in zip(ax.flat, (1e-6, 1e-5, 0.15, 0.0)):
-        a.axhline(lim, color="k", lw=0.8, ls="--")
+    # the band of the first run's law (the variants' laws may differ: JFP's mu_s is 0.32)
+    band = rest.pressure_band(rest.static_friction(runs[0].case)) if runs else (1.0, 1.0)
+    for a, lims in zip(ax.flat, ((1e-6,), (1e-5,), band, (0.0,))):
+        for lim in lims:
+            a.axhline(lim, color="k", lw=0.8, ls="--")
         a.set_xlabel(r"$t / \sqrt{H_0/g}$")
         a.grid(alpha=0.3)
     ax[0, 0].legend(fontsize=7, ncol=2)

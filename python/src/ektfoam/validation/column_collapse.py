@@ -496,15 +496,16 @@ def rest_checks(case: Path, dep: Deposit, tol: dict[str, float], outdir: Path) -
     from . import deposit_rest as rest
 
     hist = rest.rest_history(case)
+    mu_s = rest.static_friction(case)
     checks = rest.rest_checks(
         hist,
         window=tol["restWindow"],
         energy=tol["restEnergy"],
         speed=tol["restSpeed"],
         weight=tol["restWeight"],
-        mu_s=rest.static_friction(case),
+        mu_s=mu_s,
     )
-    rest.plot_rest([(case.resolve().name, hist)], outdir / "rest.png")
+    rest.plot_rest([(case.resolve().name, hist)], outdir / "rest.png", mu_s)
     return [*checks, steady_check(dep, tol["steady"], tol["restWindow"])]
 
 

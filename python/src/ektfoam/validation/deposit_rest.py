@@ -419,9 +419,10 @@ def format_history(hist: RestHistory) -> str:
     return "\n".join(rows)
 
 
-def plot_rest(histories: Sequence[tuple[str, RestHistory]], path: Path) -> Path:
-    """Kinetic energy / peak, interior median and maximum speed / sqrt(g H0), the worst
-    column-pressure error and the minimum deep pressure / rho g H0 against t / sqrt(H0/g)."""
+def plot_rest(histories: Sequence[tuple[str, RestHistory]], path: Path, mu_s: float | None = None) -> Path:
+    """Kinetic energy / peak, interior median and maximum speed / sqrt(g H0), the range of the
+    columns' pressure / (rho g h/2) (with :func:`pressure_band` of ``mu_s``, the check's limits)
+    and the minimum deep pressure / rho g H0 against t / sqrt(H0/g)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -435,8 +436,9 @@ def plot_rest(histories: Sequence[tuple[str, RestHistory]], path: Path) -> Path:
         c = line.get_color()
         ax[0, 1].semilogy(t, h.array("median_speed") / h.velocity_scale, "-", color=c, label=f"{label} median")
         ax[0, 1].semilogy(t, h.array("max_speed") / h.velocity_scale, ":", color=c)
-        ax[1, 0].semilogy(t, np.maximum(h.array("column_s_error"), 1e-6), "-", color=c, label=f"{label} sigma_yy")
-        ax[1, 0].semilogy(t, np.maximum(h.array("column_p_error"), 1e-6), ":", color=c)
+        prange = np.array([s.column_p_ratio_range for s in h.states], dtype=float)
+        ax[1, 0].plot(t, prange[:, 0], "-", color=c, label=f"{label} min")
+        ax[1, 0].plot(t, prange[:, 1], ":", color=c)
         rho_g_H = h.velocity_scale**2 * granular_density(h.case)
         ax[1, 1].plot(t, h.array("deep_p_min") / rho_g_H, "-", color=c, label=label)
     ax[0, 0].axhline(1e-6, color="k", lw=0.8, ls="--")
@@ -444,9 +446,11 @@ def plot_rest(histories: Sequence[tuple[str, RestHistory]], path: Path) -> Path:
     ax[0, 1].axhline(1e-5, color="k", lw=0.8, ls="--")
     ax[0, 1].set_ylabel(r"interior $|U| / \sqrt{g H_0}$")
     ax[0, 1].set_title("solid: median, dotted: max", fontsize=9)
-    ax[1, 0].axhline(0.15, color="k", lw=0.8, ls="--")
-    ax[1, 0].set_ylabel(r"max column $|\bar\sigma_{yy} / (\rho g h/2) - 1|$")
-    ax[1, 0].set_title(r"solid: $\sigma_{yy}$, dotted: $p$", fontsize=9)
+    for lim in pressure_band(mu_s, any(h.axisymmetric for _, h in histories)):
+        ax[1, 0].axhline(lim, color="k", lw=0.8, ls="--")
+    ax[1, 0].axhline(1.0, color="0.5", lw=0.8)
+    ax[1, 0].set_ylabel(r"column $\bar p / (\rho g h/2)$")
+    ax[1, 0].set_title("solid: min over the columns, dotted: max (grey: lithostatic)", fontsize=9)
     ax[1, 1].axhline(0.0, color="k", lw=0.8, ls="--")
     ax[1, 1].set_ylabel(r"min deep $p / (\rho g H_0)$")
     for a in ax.flat:
@@ -485,5 +489,5 @@ def run(args) -> int:
         print(format_table(checks, title=f"{case}: at rest over the last {args.window:g} of the run?"))
         ok = ok and all_passed(checks)
     out = args.output if args.output is not None else args.cases[0] / "validation"
-    print("figure:", plot_rest(histories, Path(out) / "rest.png"))
+    print("figure:", plot_rest(histories, Path(out) / "rest.png", static_friction(args.cases[0])))
     return 0 if ok else 1

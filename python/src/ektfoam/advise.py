@@ -35,9 +35,11 @@ nearest wall-face centre), computed here with a k-d tree.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import subprocess
+from collections.abc import Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -46,6 +48,7 @@ import numpy as np
 
 from .cases import read as caseread
 from .non_local.trade import TOLERANCES
+from .outputs import staged_file
 
 #: the model's default pressure floor [Pa] (granularMuI.H)
 P_MIN_DEFAULT = 1e-3
@@ -121,16 +124,63 @@ def _num(coeffs: dict, parent: dict, key: str, default: float | None = None) -> 
     return default
 
 
+#: the fields OpenFOAM's postProcess writes for advise (grad(U), writeCellCentres, writeCellVolumes)
+POSTPROCESS_FIELDS = ("grad(U)", "C", "Cx", "Cy", "Cz", "V")
+
+
+@contextlib.contextmanager
+def _scratch_view(case: Path, time: str) -> Iterator[Path]:
+    """A temporary view of ``case`` at ``time`` for OpenFOAM's postProcess to write into.
+
+    advise never writes into the user's case, so nothing it wrote can be read back stale by a
+    later advise (issue 25: a ``grad(U)`` left in the case was reused after the case ran again).
+    ``system``, ``constant`` and the files of ``time`` are symbolic links into the case (read
+    only); the fields postProcess writes (:data:`POSTPROCESS_FIELDS`) are made in the view, from
+    the case's current fields, and go with it.
+    """
+    import shutil
+    import tempfile
+
+    src = case / time
+    if not src.is_dir():
+        raise FileNotFoundError(f"{src}: no such time folder")
+    view = Path(tempfile.mkdtemp(prefix="ektfoam-advise-"))
+    try:
+        for name in ("system", "constant"):
+            (view / name).symlink_to((case / name).resolve())
+        (view / time).mkdir()
+        for entry in src.iterdir():
+            if entry.name not in POSTPROCESS_FIELDS and entry.name != "uniform":
+                (view / time / entry.name).symlink_to(entry.resolve())
+        yield view
+    finally:
+        shutil.rmtree(view, ignore_errors=True)
+
+
+def _post_process(case: Path, view: Path, time: str, funcs: list[str]) -> None:
+    """Run ``postProcess -funcs (funcs) -time time`` on the view; a failure names the user's case."""
+    proc = subprocess.run(
+        ["postProcess", "-case", str(view), "-funcs", f"({' '.join(funcs)})", "-time", time],
+        capture_output=True,
+        text=True,
+    )
+    if proc.returncode != 0:
+        from .cases.runner import CaseError, diagnose
+
+        why = diagnose(proc.stdout + proc.stderr) or (proc.stderr.strip().splitlines() or ["no output"])[-1]
+        raise CaseError(f"{case}: postProcess -funcs ({' '.join(funcs)}) -time {time} failed: {why}")
+
+
 def strain_rate(case: Path, time: str, ncells: int) -> np.ndarray:
-    """sqrt(2)|symm(grad U)| per cell (grad U from OpenFOAM's postProcess, as the model sees it)."""
-    if not (case / time / "grad(U)").is_file():
-        subprocess.run(
-            ["postProcess", "-case", str(case), "-func", "grad(U)", "-time", time],
-            check=True,
-            capture_output=True,
-            text=True,
-        )
-    g = caseread.tensor_field(case, time, "grad(U)")
+    """sqrt(2)|symm(grad U)| per cell (grad U from OpenFOAM's postProcess, as the model sees it).
+
+    grad(U) is computed afresh from the case's U at ``time`` in a scratch view (:func:`_scratch_view`):
+    a ``grad(U)`` file in the case itself is neither read nor written.
+    """
+    case = Path(case)
+    with _scratch_view(case, time) as view:
+        _post_process(case, view, time, ["grad(U)"])
+        g = caseread.tensor_field(view, time, "grad(U)")
     if g.shape[1] == 1:
         g = np.repeat(g, ncells, axis=1)
     G = g.reshape(3, 3, -1)
@@ -167,17 +217,10 @@ def _jop_fit(m, I_lo: float, I_hi: float) -> dict[str, float]:
 
 
 def _geometry(case: Path, time: str, n: int) -> tuple[np.ndarray, np.ndarray]:
-    """(cell centres (3, n), cell volumes (n,)) at ``time``, written by OpenFOAM's postProcess if absent."""
-    wanted = (("writeCellCentres", "C"), ("writeCellVolumes", "V"))
-    missing = [f for f, name in wanted if not (case / time / name).is_file()]
-    if missing:
-        subprocess.run(
-            ["postProcess", "-case", str(case), "-funcs", f"({' '.join(missing)})", "-time", time],
-            check=True,
-            capture_output=True,
-            text=True,
-        )
-    return caseread.cell_centres(case, time), caseread.scalar_field(case, time, "V", n)
+    """(cell centres (3, n), cell volumes (n,)) at ``time``, from OpenFOAM's postProcess in a scratch view."""
+    with _scratch_view(case, time) as view:
+        _post_process(case, view, time, ["writeCellCentres", "writeCellVolumes"])
+        return caseread.cell_centres(view, time), caseread.scalar_field(view, time, "V", n)
 
 
 def wall_distance(case: Path, centres: np.ndarray) -> np.ndarray | None:
@@ -522,5 +565,7 @@ def run(args: argparse.Namespace) -> int:
     a = advise(args.case, args.accuracy, args.time, args.nonlocal_tolerance)
     print(format_advice(a))
     if args.json:
-        args.json.write_text(json.dumps(asdict(a), indent=1, default=float))
+        # its folder made if missing, as the entry point's up-front check of --json allows
+        with staged_file(args.json) as tmp:
+            tmp.write_text(json.dumps(asdict(a), indent=1, default=float))
     return 0

@@ -14,6 +14,7 @@ import importlib.util
 import os
 import shutil
 import sys
+import tempfile
 from pathlib import Path
 
 from .errors import CommandError
@@ -121,13 +122,17 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
+        module = importlib.import_module(args._module)
+        resolve = getattr(module, "resolve_outputs", None)
+        if resolve is not None:  # a default output (validate's CASE/validation) is checked like a given one
+            resolve(args)
         _check_outputs(args)
+        created = _new_outputs(args)
     except CommandError as exc:
         print(f"ektfoam {args.command}: error: {exc}", file=sys.stderr)
         return 2
-    created = _new_outputs(args)
     try:
-        return int(importlib.import_module(args._module).run(args) or 0)
+        return int(module.run(args) or 0)
     except BaseException as exc:  # every failure: one line, no traceback, no partial output
         _remove(created)
         if isinstance(exc, SystemExit):
@@ -145,43 +150,67 @@ FILE_OUTPUTS: frozenset[tuple[str, str]] = frozenset(
 )
 
 
-def _check_outputs(args: argparse.Namespace) -> None:
-    """Refuse, before any work, an output that is of the wrong kind or cannot be created."""
+def _outputs(args: argparse.Namespace) -> list[tuple[str, str, Path]]:
+    """(argument name, option, path) of each output argument given (or resolved) on the command line."""
+    found = []
     for name in OUTPUT_OPTIONS:
         value = getattr(args, name, None)
-        if not isinstance(value, (str, os.PathLike)):
-            continue
-        path = Path(value)
-        option = "--" + name.replace("_", "-")
-        is_file = (args.command, name) in FILE_OUTPUTS
-        if is_file and path.is_dir():
-            raise CommandError(f"{option} {path}: is a folder; name the file to write inside it")
-        if not is_file and path.exists() and not path.is_dir():
-            raise CommandError(f"{option} {path}: exists and is not a folder")
-        if path.exists() and not os.access(path, os.W_OK):
-            raise CommandError(f"{option} {path}: not writable")
-        parent = path.absolute().parent
-        while not parent.exists():
-            parent = parent.parent
-        if not parent.is_dir():
-            raise CommandError(f"{option} {path}: {parent} is a file, not a folder")
-        if not path.exists() and not os.access(parent, os.W_OK | os.X_OK):
-            raise CommandError(f"{option} {path}: cannot create it ({parent} is not writable)")
+        if isinstance(value, (str, os.PathLike)):
+            found.append((name, "--" + name.replace("_", "-"), Path(value)))
+    return found
+
+
+def _check_outputs(args: argparse.Namespace) -> None:
+    """Refuse, before any work, an output that is of the wrong kind or cannot be created.
+
+    An OS error while looking (a folder on the way that cannot be entered) is refused in one line
+    naming the option, never a traceback (issue 25, class 10).
+    """
+    for name, option, path in _outputs(args):
+        try:
+            _check_output(option, path, is_file=(args.command, name) in FILE_OUTPUTS)
+        except OSError as exc:
+            where = f" at '{exc.filename}'" if exc.filename is not None and str(exc.filename) != str(path) else ""
+            raise CommandError(f"{option} {path}: cannot check it ({exc.strerror or exc}{where})") from None
+
+
+def _check_output(option: str, path: Path, is_file: bool) -> None:
+    if is_file and path.is_dir():
+        raise CommandError(f"{option} {path}: is a folder; name the file to write inside it")
+    if not is_file and path.exists() and not path.is_dir():
+        raise CommandError(f"{option} {path}: exists and is not a folder")
+    if path.exists() and not os.access(path, os.W_OK):
+        raise CommandError(f"{option} {path}: not writable")
+    parent = path.absolute().parent
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir():
+        raise CommandError(f"{option} {path}: {parent} is a file, not a folder")
+    if not path.exists() and not os.access(parent, os.W_OK | os.X_OK):
+        raise CommandError(f"{option} {path}: cannot create it ({parent} is not writable)")
+    # os.access says yes to root everywhere (/proc, read-only mounts): try it
+    where = path if path.is_dir() else (path.absolute().parent if path.exists() else parent)
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".ektfoam-probe-", dir=where)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise CommandError(f"{option} {path}: cannot write in {where} ({exc.strerror or exc})") from None
 
 
 def _new_outputs(args: argparse.Namespace) -> list[Path]:
     """The outermost not-yet-existing folder or file of each output argument (to remove on failure)."""
     found = []
-    for name in OUTPUT_OPTIONS:
-        value = getattr(args, name, None)
-        if not isinstance(value, (str, os.PathLike)):
-            continue
-        path = Path(value).absolute()
-        if path.exists():
-            continue
-        top = path
-        while not top.parent.exists() and top.parent != top:
-            top = top.parent
+    for _, option, given in _outputs(args):
+        path = given.absolute()
+        try:
+            if path.exists():
+                continue
+            top = path
+            while not top.parent.exists() and top.parent != top:
+                top = top.parent
+        except OSError as exc:
+            raise CommandError(f"{option} {given}: cannot check it ({exc.strerror or exc})") from None
         found.append(top)
     return found
 

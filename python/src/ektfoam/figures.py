@@ -18,6 +18,7 @@ import numpy as np
 
 from . import theory
 from .model import EKT
+from .outputs import staged_file
 from .wellposedness import ill_posed_ranges, regularisation, well_posedness
 
 __all__ = ["add_arguments", "run", "make_figures", "FIGURES", "DEFAULT_MU_P"]
@@ -39,13 +40,8 @@ def _figure(width: float = 5.6, height: float = 4.0):
 def save_atomic(fig, path: Path, dpi: int) -> Path:
     """Write ``fig`` as PNG to ``path`` through a temporary file in the same folder."""
     path = Path(path)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
+    with staged_file(path) as tmp:  # an OS error names path, not the temporary
         fig.savefig(tmp, format="png", dpi=dpi)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
     return path
 
 

@@ -12,7 +12,12 @@ from typing import Any
 
 import numpy as np
 
+from ..outputs import clear_for, mark
+
 __all__ = ["clone_case", "restore_0", "set_entries", "set_patch_value", "set_internal_field"]
+
+#: the owner named in the marker of a clone: any later clone_case may replace it
+CLONE_OWNER = "clone"
 
 
 def clone_case(src: str | os.PathLike[str], dst: str | os.PathLike[str], *, overwrite: bool = False) -> Path:
@@ -23,7 +28,10 @@ def clone_case(src: str | os.PathLike[str], dst: str | os.PathLike[str], *, over
     src, dst : path
         Source case (left untouched) and destination folder.
     overwrite : bool
-        Remove an existing ``dst`` first; without it an existing ``dst`` is an error.
+        Replace an existing ``dst``; without it an existing ``dst`` is an error. Only an earlier
+        clone (marked by this function, :func:`ektfoam.outputs.mark`) or an empty folder is
+        replaced: any other folder, one that contains ``src`` or lies inside it, is refused
+        (:class:`ektfoam.outputs.OutputRefused`), and nothing is removed.
     """
     from foamlib import FoamCase
 
@@ -32,15 +40,15 @@ def clone_case(src: str | os.PathLike[str], dst: str | os.PathLike[str], *, over
         raise FileNotFoundError(f"{src}: not an OpenFOAM case (no system/controlDict)")
     if dst == src or src in dst.parents:
         raise ValueError(f"clone destination {dst} must lie outside the source case {src}")
-    if dst.exists():
-        if not overwrite:
-            raise FileExistsError(f"{dst} exists (remove it or pass overwrite)")
-        shutil.rmtree(dst)
+    if dst.exists() and not overwrite:
+        raise FileExistsError(f"{dst} exists (remove it or pass overwrite)")
+    clear_for(dst, CLONE_OWNER, inputs=[src])
     dst.parent.mkdir(parents=True, exist_ok=True)
     # foamlib reports its Allclean run on stdout (a rich progress line): keep the caller's
     # output (a progress bar, a table) clean.
     with contextlib.redirect_stdout(io.StringIO()):
         FoamCase(src).clone(dst)
+    mark(dst, CLONE_OWNER)
     return dst
 
 

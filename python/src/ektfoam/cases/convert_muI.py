@@ -36,9 +36,13 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import CommandError
+from ..outputs import check_replaceable, clear_for, mark
 from .read import dictionary
 
 __all__ = ["Conversion", "convert_case", "convert_transport", "PEER_MODELS"]
+
+#: the owner in the marker of a converted case (:mod:`ektfoam.outputs`): what --force may replace
+OWNER = "convert-muI"
 
 #: the peer's models this converter maps, and the keywords each reads (muI/muI.C, muIreg/muIreg.C)
 PEER_MODELS: dict[str, tuple[str, ...]] = {
@@ -251,6 +255,8 @@ def convert_case(case: Path, output: Path, *, overwrite: bool = False) -> Conver
         raise CommandError(f"--output {output} must lie outside the case {case}")
     if output.exists() and not overwrite:
         raise CommandError(f"{output} exists (remove it or pass --force)")
+    # --force replaces only an earlier conversion (or an empty folder), never the case's parent
+    check_replaceable(output, OWNER, inputs=[case], option="--output")
     try:
         props = dictionary(tp)
     except Exception as exc:
@@ -258,8 +264,7 @@ def convert_case(case: Path, output: Path, *, overwrite: bool = False) -> Conver
     conv = convert_transport(props)
     cd_text = _convert_controldict(cd.read_text())
 
-    if output.exists():
-        shutil.rmtree(output)
+    clear_for(output, OWNER, inputs=[case], option="--output")
     skip = re.compile(r"^(processor\d+|log\..*|postProcessing|\d+(\.\d+)?(e-?\d+)?)$")
 
     def ignore(d: str, names: list[str]) -> list[str]:
@@ -269,6 +274,7 @@ def convert_case(case: Path, output: Path, *, overwrite: bool = False) -> Conver
     shutil.copytree(case, output, ignore=ignore)
     (output / "constant" / "transportProperties").write_text(conv.text)
     (output / "system" / "controlDict").write_text(cd_text)
+    mark(output, OWNER)
     return conv
 
 
@@ -280,9 +286,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--force", action="store_true", help="replace an existing --output")
 
 
+def resolve_outputs(args: argparse.Namespace) -> None:
+    """The default ``--output`` (CASE-ektFoam beside the case), checked by the entry point before the work."""
+    if args.output is None:
+        case = Path(args.case)
+        args.output = case.parent / (case.resolve().name + "-ektFoam")
+
+
 def run(args: argparse.Namespace) -> int:
+    resolve_outputs(args)
     case = Path(args.case)
-    output = args.output if args.output is not None else case.parent / (case.resolve().name + "-ektFoam")
+    output = args.output
     conv = convert_case(case, output, overwrite=args.force)
     print(f"{case}: OpenFOAM-muI {conv.model} (phase {conv.phase}) -> {output} (granularMuI)")
     for note in conv.notes:

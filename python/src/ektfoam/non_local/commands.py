@@ -9,12 +9,11 @@ from __future__ import annotations
 
 import argparse
 import math
-import shutil
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from ..outputs import staged_folder
 from .grains import Grains
 from .hstop import hstop, theta_window
 from .layers import NoSteadyFlow, Profile, bagnold_profile, incline_continued
@@ -133,16 +132,10 @@ def run_incline(args: argparse.Namespace) -> int:
         raise _command_error(str(exc)) from None
     except NoSteadyFlow as exc:
         raise _command_error(f"no converged steady solution: {exc}") from None
-    tmp = Path(tempfile.mkdtemp(prefix=".nonlocal-incline-", dir=out.resolve().parent))
-    try:
+    # a hidden folder beside the output, renamed into place when complete; errors name --output
+    with staged_folder(out) as tmp:
         prof.to_json(tmp / "profile.json")
         plot_profile(prof, grains, tmp / "profile.png", args.g)
-        if out.is_dir():
-            out.rmdir()  # empty (checked above)
-        tmp.rename(out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
     ub = bagnold_profile(grains, args.theta, args.h, prof.y, args.g)
     nu_local = grains.local_volume_fraction(math.tan(math.radians(args.theta)))
     print(

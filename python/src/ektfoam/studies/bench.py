@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 
 from ektfoam.cases.clone import clone_case, set_entries
+from ektfoam.outputs import staged_file
 from ektfoam.studies import REPO
 
 #: the fitted range of the closed-form variant
@@ -360,9 +361,8 @@ def plot(results: list[Result], path: Path) -> None:
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
     fig.tight_layout()
-    tmp = path.with_name("." + path.name)
-    fig.savefig(tmp, dpi=130, format="png")
-    os.replace(tmp, path)
+    with staged_file(path) as tmp:  # an OS error names path, not the temporary
+        fig.savefig(tmp, dpi=130, format="png")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -432,9 +432,8 @@ def run(args: argparse.Namespace) -> int:
     md = format_markdown(results, cmd)
     args.output.mkdir(parents=True, exist_ok=True)
     (args.output / "figures").mkdir(exist_ok=True)
-    tmp = args.output / ".bench.md"
-    tmp.write_text(md)
-    os.replace(tmp, args.output / "bench.md")
+    with staged_file(args.output / "bench.md") as tmp:
+        tmp.write_text(md)
     plot(results, args.output / "figures" / "bench-pareto.png")
     print(md)
     if args.work is None:

@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from ..cases.read import cell_centres, dictionary, scalar_field, vector_field
+from ..outputs import clear_for, mark
 
 __all__ = ["Metrics", "metrics", "add_arguments", "run"]
 
@@ -130,9 +131,9 @@ def metrics(case: str | Path, wall: float = float("nan"), loads: tuple[float, fl
 
 
 def _run_case(src: Path, dst: Path, env: dict[str, str]) -> Metrics:
-    if dst.exists():
-        shutil.rmtree(dst)
+    clear_for(dst, "peer-comparison", inputs=[src])
     shutil.copytree(src, dst, ignore=shutil.ignore_patterns("processor*", "log.*", "[1-9]*", "0", "postProcessing"))
+    mark(dst, "peer-comparison")
     shutil.copytree(dst / "0.orig", dst / "0")
     for app in (["blockMesh"], ["setFields"], ["postProcess", "-func", "writeCellCentres", "-time", "0"]):
         with open(dst / f"log.{app[0]}", "w") as fh:

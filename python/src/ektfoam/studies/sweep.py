@@ -463,11 +463,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
+def resolve_outputs(args: argparse.Namespace) -> None:
+    """The default ``--output`` (./<case name>-sweep), checked by the entry point before the work."""
+    if args.output is None:
+        args.output = Path.cwd() / f"{Path(args.case).resolve().name}-sweep"
+
+
 def run(args: argparse.Namespace) -> int:
+    resolve_outputs(args)
     case = Path(args.case)
     if not case.is_dir():
         raise FileNotFoundError(f"{case}: no such case folder")
-    output = args.output or Path.cwd() / f"{case.resolve().name}-sweep"
+    output = args.output
     t0 = time.perf_counter()
     points, ref = sweep(
         case,

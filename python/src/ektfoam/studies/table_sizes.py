@@ -7,10 +7,10 @@
 from __future__ import annotations
 
 import argparse
-import os
-import tempfile
 import time
 from pathlib import Path
+
+from ektfoam.outputs import staged_file
 
 TOLERANCES = (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)
 MATERIALS = ((0.7, 0.0), (0.7, 0.5))
@@ -51,10 +51,8 @@ def study_rows(tolerances=TOLERANCES, materials=MATERIALS):
 
 
 def _atomic_write_text(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    with staged_file(path) as tmp:  # an OS error names path, not the temporary
+        tmp.write_text(text)
 
 
 def run_study(outdir: Path) -> None:
@@ -99,9 +97,8 @@ def run_study(outdir: Path) -> None:
     for a in ax:
         a.legend()
     fig.tight_layout()
-    tmp = outdir / "figures" / ".tables-study.png"
-    fig.savefig(tmp, dpi=120, format="png")
-    os.replace(tmp, outdir / "figures" / "tables-study.png")
+    with staged_file(outdir / "figures" / "tables-study.png") as tmp:
+        fig.savefig(tmp, dpi=120, format="png")
     print("\n".join(md[4:-2]))
 
 

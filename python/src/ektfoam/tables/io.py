@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from ..outputs import staged_file
 from .table import FORMAT_REVISION, INTERPOLATION, Segment, Table, TableError
 
 _BANNER = """\
@@ -95,15 +95,8 @@ def write_table(table: Table, path: str | os.PathLike[str]) -> None:
     """Write ``table`` to ``path`` atomically (temporary file, then rename)."""
     path = Path(path)
     text = render(table, object_name=path.name)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with staged_file(path) as tmp:  # an OS error names path, not the temporary
+        tmp.write_text(text)
 
 
 def _get(d: Mapping, key: str, path: Path):

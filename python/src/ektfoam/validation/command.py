@@ -22,6 +22,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
 
 
+def resolve_outputs(args: argparse.Namespace) -> None:
+    """Make the default ``--output`` (CASE/validation) explicit before the work starts.
+
+    The entry point then checks it up front like a given one and, when the command fails,
+    removes it if this run created it (issue 25: a failed validate left an empty validation/).
+    """
+    if args.output is None:
+        args.output = Path(args.case) / "validation"
+
+
 def validate_case(case: Path, outdir: Path | None = None):
     """Run the validation of ``case``; returns (spec, checks)."""
     case = Path(case)

@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from ektfoam.outputs import staged_file
 from ektfoam.studies import TUTORIALS
 from ektfoam.wellposedness import short_wave_growth
 
@@ -360,9 +361,8 @@ def _header(obj: str) -> str:
 
 
 def _write_atomic(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
+    with staged_file(path) as tmp:  # an OS error names path, not the temporary
+        tmp.write_text(text)
 
 
 def setup_case(case: str | os.PathLike[str]) -> dict[str, Any]:

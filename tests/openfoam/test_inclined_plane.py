@@ -135,7 +135,7 @@ def test_bad_angle_stops_allrun(openfoam, tmp_path):
     case = clone_case(TUTORIAL, tmp_path / "bad")
     proc = _allrun(case, "-angle", "95")
     assert proc.returncode != 0
-    assert "must be in (0, 90)" in proc.stderr
+    assert "theta = 95 (-angle): must satisfy 0 < theta < 90" in proc.stderr
     assert not (case / "log.pimpleFoam").exists()
 
 

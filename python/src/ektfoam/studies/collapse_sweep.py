@@ -32,11 +32,23 @@ import numpy as np
 from ektfoam.cases.clone import clone_case
 from ektfoam.cases.read import dictionary
 from ektfoam.errors import CommandError
-from ektfoam.studies import TUTORIALS
+from ektfoam.studies import TUTORIALS, budget
 from ektfoam.validation import column_collapse as cc
 from ektfoam.validation import column_collapse_axisymmetric as cca
 
-__all__ = ["SweepRun", "Geometry", "geometry_of", "run_one", "sweep", "table", "plot", "add_arguments", "run"]
+__all__ = [
+    "SweepRun",
+    "Geometry",
+    "geometry_of",
+    "run_one",
+    "run_folder",
+    "planned",
+    "sweep",
+    "table",
+    "plot",
+    "add_arguments",
+    "run",
+]
 
 TUTORIAL = TUTORIALS / "columnCollapse"
 
@@ -121,6 +133,21 @@ def run_one(src: Path, dst: Path, a: float, cells: int | None, parallel: bool = 
     return out
 
 
+def run_folder(a: float) -> str:
+    """The folder of aspect ratio ``a`` in the sweep's output (``a1``, ``a0.5``)."""
+    return f"a{a:g}"
+
+
+def planned(case: Path, aspects: list[float], cells: int | None) -> list[budget.Planned]:
+    """The runs of a sweep, sized before any is started (:mod:`ektfoam.studies.budget`)."""
+    n = cells if cells is not None else int(dictionary(Path(case) / "constant" / "columnParameters")["cells"])
+    opt = "" if cells is None else f" --cells {cells}"
+    return [
+        budget.Planned(f"--aspect {a:g}{opt}", budget.collapse_cells(case, a, n), budget.collapse_steps(a, n))
+        for a in aspects
+    ]
+
+
 def _ncells(case: Path) -> int:
     from ektfoam.cases.read import cell_centres
 
@@ -134,7 +161,7 @@ def sweep(
     src = Path(src).resolve()
     outdir = Path(outdir).resolve()
     outdir.mkdir(parents=True, exist_ok=True)
-    dirs = [outdir / f"a{a:g}" for a in aspects]
+    dirs = [outdir / run_folder(a) for a in aspects]
     results: list[SweepRun | None] = [None] * len(aspects)
     bar = None
     if progress:
@@ -274,6 +301,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=Path("collapse-sweep"),
         help="folder for the clones and the results (default ./collapse-sweep)",
     )
+    budget.add_force_argument(parser, "collapse")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -285,7 +313,11 @@ def run(args: argparse.Namespace) -> int:
         raise CommandError(f"--jobs {args.jobs}: need at least 1 Allrun at a time")
     if args.cells is not None and args.cells < 2:
         raise CommandError(f"--cells {args.cells}: need at least 2 cells across the column")
+    budget.unique("--aspect", list(args.aspect), run_folder)
     geometry = geometry_of(Path(args.case))
+    budget.check_size(
+        "collapse-sweep", planned(Path(args.case), list(args.aspect), args.cells), force=args.force, jobs=args.jobs
+    )
     runs = sweep(args.case, args.output, list(args.aspect), args.cells, args.jobs)
     text = table(runs, geometry)
     print(text)

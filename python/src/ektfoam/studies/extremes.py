@@ -37,7 +37,7 @@ import numpy as np
 
 from ektfoam.cases.clone import clone_case, set_entries
 from ektfoam.cases.runner import CaseError, run_application
-from ektfoam.studies import REPO, TUTORIALS
+from ektfoam.studies import REPO, TUTORIALS, budget
 
 __all__ = [
     "REPO",
@@ -65,6 +65,7 @@ __all__ = [
     "creep_reference",
     "bagnold_reference",
     "matrix",
+    "planned",
     "markdown_table",
     "plot",
     "add_arguments",
@@ -1177,6 +1178,17 @@ def plot(runs: Sequence[ExtremeRun], specs: Sequence[Spec], path: Path) -> Path:
 BEGIN, END = "<!-- extremes-table:begin -->", "<!-- extremes-table:end -->"
 
 
+def planned(spec: Spec) -> budget.Planned:
+    """The size of one run before it starts: its cells, and its timeout as the bound on its time."""
+    if spec.kind in ("inclined", "rest"):
+        cells: int | None = spec.ny
+    elif spec.kind == "shear":
+        cells = budget.block_cells(TUTORIALS / "planeShear")
+    else:
+        cells = budget.collapse_cells(TUTORIALS / "columnCollapse", None, spec.cells)
+    return budget.Planned(f"--only {spec.name!r}", cells, limit_seconds=spec.timeout)
+
+
 def add_arguments(ap: argparse.ArgumentParser) -> None:
     """``ektfoam extremes``: run the matrix, print the table, rewrite it in docs/extremes.md, write the figure."""
     ap.add_argument("--work", type=Path, required=True, help="folder for the clones (created)")
@@ -1187,6 +1199,7 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
         action="store_true",
         help="summarise a case folder that already holds the solver log instead of running it",
     )
+    budget.add_force_argument(ap)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -1197,7 +1210,10 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"--only {' '.join(map(repr, unknown))}: no such run; the runs are {names}")
     if args.only == []:
         raise ValueError("--only without names would run nothing: give run names or drop --only")
+    if args.only:
+        budget.unique("--only", list(args.only))
     specs = [s for s in matrix() if args.only is None or s.name in args.only]
+    budget.check_size("extremes", [planned(s) for s in specs], force=args.force)
     runs = []
     for s in specs:
         t0 = time.perf_counter()

@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from ektfoam.cases.clone import clone_case
-from ektfoam.studies import TUTORIALS
+from ektfoam.studies import TUTORIALS, budget
 
 __all__ = ["Variant", "Outcome", "STUDIES", "variants", "run_variant", "table", "add_arguments", "run"]
 
@@ -149,10 +149,26 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
         metavar="STUDY",
         help=f"studies to run (default: all): {', '.join(STUDIES)}",
     )
+    budget.add_force_argument(ap)
+
+
+def planned(v: Variant, tutorials: Path = TUTORIALS) -> budget.Planned:
+    """The size of a variant before it runs: ``-cells N`` when it sets it, the tutorial's own
+    blockMeshDict when it sets nothing about the mesh, else not known before its Allrun."""
+    opts = list(v.options)
+    if "-cells" in opts:
+        cells: int | None = int(opts[opts.index("-cells") + 1])
+    elif "-depth" in opts:
+        cells = None  # Allrun scales the mesh with the depth
+    else:
+        cells = budget.block_cells(tutorials / v.tutorial)
+    return budget.Planned(f"--studies {v.study} ({v.name})", cells)
 
 
 def run(args: argparse.Namespace) -> int:
+    budget.unique("--studies", list(args.studies))
     todo = variants(list(args.studies))
+    budget.check_size("nonlocal-tutorials", [planned(v) for v in todo], force=args.force)
     args.work.mkdir(parents=True, exist_ok=True)
     outcomes = []
     for v in todo:

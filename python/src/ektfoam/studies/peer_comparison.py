@@ -29,6 +29,7 @@ import numpy as np
 
 from ..cases.read import cell_centres, dictionary, scalar_field, vector_field
 from ..outputs import clear_for, mark
+from . import budget
 
 __all__ = ["Metrics", "metrics", "add_arguments", "run"]
 
@@ -182,6 +183,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--lib-path", type=Path, action="append", default=[], help="prepended to LD_LIBRARY_PATH (the peer's library)"
     )
+    budget.add_force_argument(parser, "case")
 
 
 def _measure(args: argparse.Namespace) -> int:
@@ -210,6 +212,8 @@ def run(args: argparse.Namespace) -> int:
         env["LD_LIBRARY_PATH"] = os.pathsep.join(
             [str(p.resolve()) for p in args.lib_path] + [env.get("LD_LIBRARY_PATH", "")]
         )
+    runs = [budget.Planned(f"{c} (run {k})", budget.block_cells(c)) for k in range(args.repeat) for c in args.cases]
+    budget.check_size("peer-comparison", runs, force=args.force)
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
     results: dict[str, list[Metrics]] = {str(c): [] for c in args.cases}

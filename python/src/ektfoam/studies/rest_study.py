@@ -48,7 +48,7 @@ import numpy as np
 
 from ektfoam.cases.clone import clone_case, set_entries
 from ektfoam.errors import CommandError
-from ektfoam.studies import TUTORIALS
+from ektfoam.studies import TUTORIALS, budget
 from ektfoam.studies.collapse_sweep import run_one
 from ektfoam.validation import column_collapse as cc
 from ektfoam.validation import deposit_rest as rest
@@ -332,6 +332,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--cells", type=int, nargs="+", default=[16], help="cells across the column (each)")
     parser.add_argument("--aspect", type=float, default=1.0, help="aspect ratio H0/L0")
     parser.add_argument("--jobs", type=int, default=2, help="Allruns at a time")
+    budget.add_force_argument(parser, "collapse")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -339,6 +340,23 @@ def run(args: argparse.Namespace) -> int:
         raise CommandError(f"{args.case}: not a collapse case (no system/ektValidation)")
     if any(n < 2 for n in args.cells):
         raise CommandError(f"--cells {args.cells}: each must be >= 2")
+    if not (math.isfinite(args.aspect) and args.aspect > 0):
+        raise CommandError(f"--aspect {args.aspect}: the aspect ratio H0/L0 must be > 0")
+    for v in args.variants:
+        if v not in VARIANTS:
+            raise CommandError(f"--variants {v}: not one of {sorted(VARIANTS)}")
+    budget.unique("--variants", list(args.variants))
+    budget.unique("--cells", list(args.cells))
+    planned = [
+        budget.Planned(
+            f"--variants {v} --cells {n}" + (f" --aspect {args.aspect:g}" if args.aspect != 1 else ""),
+            budget.collapse_cells(args.case, args.aspect, n),
+            budget.collapse_steps(args.aspect, n),
+        )
+        for v in args.variants
+        for n in args.cells
+    ]
+    budget.check_size("rest-study", planned, force=args.force, jobs=args.jobs)
     runs = study(args.case, args.output, args.variants, args.cells, args.aspect, args.jobs)
     text = table(runs)
     print(text)

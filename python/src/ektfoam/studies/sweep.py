@@ -37,6 +37,7 @@ import numpy as np
 
 from ektfoam.cases import clone, read
 from ektfoam.cases.runner import CaseError, run_application
+from ektfoam.studies import budget
 from ektfoam.validation import plane_shear
 from ektfoam.validation.report import all_passed
 from ektfoam.validation.spec import read_spec
@@ -258,8 +259,13 @@ def sweep(
     cap_ratio: float | None = None,
     progress: bool = True,
     timeout: float | None = None,
+    force: bool = False,
 ) -> tuple[list[SweepPoint], plane_shear.Reference]:
-    """Run the sweep; returns the points (in increasing I) and the reference curve."""
+    """Run the sweep; returns the points (in increasing I) and the reference curve.
+
+    Before anything is cloned the size is printed and a case above
+    :data:`ektfoam.studies.budget.MAX_CELLS` cells is refused unless ``force``.
+    """
     from tqdm import tqdm
 
     case, output = Path(case).resolve(), Path(output).resolve()
@@ -272,8 +278,18 @@ def sweep(
         raise ValueError(f"-j {jobs}: need at least 1 job")
     if cap_ratio is not None and not (cap_ratio >= 0 and math.isfinite(cap_ratio)):
         raise ValueError(f"--cap-ratio {cap_ratio}: must be >= 0 (0 keeps the case's nuMax)")
-    output.mkdir(parents=True, exist_ok=True)
     targets = target_inertial_numbers(speeds, I_min, I_max)
+    cells = budget.block_cells(case)
+    # from the linear profile at most 200 steps a run; from rest the steps follow the relaxation time
+    steps = 200 if initial == "linear" else None
+    label = f"{case} ({'linear' if initial == 'linear' else 'from rest'})"
+    budget.check_size(
+        "sweep",
+        [budget.Planned(label, cells, steps, limit_seconds=timeout, at_most=True) for _ in targets],
+        force=force,
+        jobs=jobs,
+    )
+    output.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     points = []
     for k, I in enumerate(tqdm(targets, desc="prepare", unit="case", disable=not progress)):
@@ -461,6 +477,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--timeout", type=float, default=None, help="seconds allowed per solver run")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    budget.add_force_argument(parser, "plane-shear case")
 
 
 def resolve_outputs(args: argparse.Namespace) -> None:
@@ -487,6 +504,7 @@ def run(args: argparse.Namespace) -> int:
         cap_ratio=args.cap_ratio,
         progress=not args.no_progress,
         timeout=args.timeout,
+        force=args.force,
     )
     elapsed = time.perf_counter() - t0
     spec = {**plane_shear.DEFAULTS, **read_spec(case)}

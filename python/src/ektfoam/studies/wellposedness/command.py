@@ -13,9 +13,18 @@ import argparse
 import sys
 from pathlib import Path
 
+from ektfoam.studies import budget
+
 from .analysis import analyse_case
-from .case import LOW_I_KEY, perturb_case, setup_case
-from .experiment import check_plan, cpp_has_low_I_regularisation, default_plan, run_experiment, timestep_plan
+from .case import LOW_I_KEY, TUTORIAL, perturb_case, read_experiment, setup_case
+from .experiment import (
+    RunSpec,
+    check_plan,
+    cpp_has_low_I_regularisation,
+    default_plan,
+    run_experiment,
+    timestep_plan,
+)
 
 __all__ = ["add_arguments", "run"]
 
@@ -49,11 +58,27 @@ def _add_run_options(p: argparse.ArgumentParser, defaults: bool) -> None:
         help="read runs already finished in --work instead of rerunning them",
     )
     opt(
+        "--force",
+        action="store_true",
+        default=False,
+        help=f"start even a run above {budget.MAX_CELLS:,} cells (the size check prints the cells of every "
+        "run before starting; without --force it refuses such a run)",
+    )
+    opt(
         "--no-timestep-check",
         action="store_true",
         default=False,
         help="skip the time-step and aspect-ratio checks (4 runs at 64 cells, cells 4 x longer than high)",
     )
+
+
+def _planned(spec: RunSpec) -> budget.Planned:
+    """The cells of a run before it starts: the tutorial's constant/experiment with the run's entries."""
+    e = read_experiment(TUTORIAL)
+    length = float(spec.entries.get("lengthRatio", e.length_ratio))
+    aspect = float(spec.entries.get("aspectRatio", e.aspect_ratio))
+    nx = max(1, round(length * spec.ny / aspect))
+    return budget.Planned(f"--resolutions {spec.ny} ({spec.name})", nx * spec.ny)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -103,15 +128,17 @@ def run(args: argparse.Namespace) -> int:
             regularised = not args.no_regularised
             if regularised and not cpp_has_low_I_regularisation():
                 raise RuntimeError(f"the C++ model has no {LOW_I_KEY} keyword: use --no-regularised")
+            budget.unique("--resolutions", list(args.resolutions))
+            plan = default_plan(args.resolutions, regularised)
+            if not args.no_timestep_check:
+                plan += timestep_plan() + check_plan(regularised=regularised)
+            budget.check_size("wellposedness-experiment", [_planned(s) for s in plan], force=args.force)
             if args.work is None:
                 import tempfile
 
                 work = Path(tempfile.mkdtemp(prefix="wellposedness-"))
             else:
                 work = args.work
-            plan = default_plan(args.resolutions, regularised)
-            if not args.no_timestep_check:
-                plan += timestep_plan() + check_plan(regularised=regularised)
             run_experiment(args.output, work, plan, reuse=args.reuse)
     except (OSError, ValueError, KeyError, RuntimeError) as exc:
         print(f"ektfoam wellposedness-experiment: {exc}", file=sys.stderr)

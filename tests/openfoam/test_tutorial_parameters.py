@@ -97,29 +97,33 @@ REFUSED = [
     ("sidewallChute", {}, ["-material", "sand"], ["material = sand (-material)", "no constant/materials/sand"]),
     ("sidewallChute", {"constant/materials/JopForterrePouliquen": {"granularMuICoeffs/mu_2": 0.2}}, [],
      ["constant/materials/JopForterrePouliquen", "mu_2 = 0.2", "must be > mu_s"]),
-    # inclinedPlane/pimpleFoam and interFoam: the option, constant/inclination, the mesh sizes
+    # inclinedPlane/pimpleFoam and interFoam: the option, constant/inclination, the mesh sizes, the
+    # material (outside the steady window the slope is legal: test_transient_slope_outside_...)
     ("inclinedPlane/pimpleFoam", {}, ["-angle", "95"], ["theta = 95 (-angle)", "0 < theta < 90"]),
-    ("inclinedPlane/pimpleFoam", {}, ["-angle", "33"], ["theta = 33 (-angle)", "21.2158 < theta < 31.2111"]),
-    ("inclinedPlane/pimpleFoam", {"constant/inclination": {"theta": 21}}, [],
-     ["theta = 21 (constant/inclination)", "21.2158 < theta < 31.2111"]),
+    ("inclinedPlane/pimpleFoam", {"constant/inclination": {"theta": 0}}, [],
+     ["theta = 0 (constant/inclination)", "0 < theta < 90"]),
     ("inclinedPlane/pimpleFoam", {"constant/inclination": {"g": -9.81}}, [], ["g = -9.81", "must be > 0"]),
     ("inclinedPlane/pimpleFoam", {BLOCKMESH: {"ny": 2}}, [], ["ny = 2 (system/blockMeshDict)", "integer >= 4"]),
-    ("inclinedPlane/interFoam", {}, ["-angle", "10"], ["theta = 10 (-angle)", "21.2158 < theta < 31.2111"]),
+    ("inclinedPlane/pimpleFoam", {"constant/transportProperties": {"granularMuICoeffs/mu_p": -1}}, [],
+     ["constant/transportProperties", "mu_p = -1.0", "legal range [0, inf)"]),
+    ("inclinedPlane/interFoam", {}, ["-angle", "-10"], ["theta = -10 (-angle)", "0 < theta < 90"]),
     ("inclinedPlane/interFoam", {BLOCKMESH: {"h": 0.04}}, [],
      ["h = 0.04 (system/blockMeshDict)", "0 < h < 0.03 [m]"]),
     ("inclinedPlane/interFoam", {BLOCKMESH: {"ny": 5}}, [], ["ny = 5 (system/blockMeshDict)", "integer >= 6"]),
     ("inclinedPlane/interFoam", {"constant/transportProperties": {"granular/rho": 0}}, [],
      ["granular/rho = 0 (constant/transportProperties)", "must be > 0 [kg/m3]"]),
     # the wrapper: a value either case refuses stops both before either runs
-    ("inclinedPlane", {}, ["-angle", "33"], ["theta = 33 (-angle)", "21.2158 < theta < 31.2111"]),
+    ("inclinedPlane", {}, ["-angle", "95"], ["pimpleFoam/Allrun", "theta = 95 (-angle)", "0 < theta < 90"]),
     ("inclinedPlane", {"interFoam/" + BLOCKMESH: {"ny": 5}}, [], ["interFoam/Allrun", "ny = 5", "integer >= 6"]),
-    # nonLocal/inclinedPlane: the window and h_stop of the material on its Johnson-Jackson base
-    ("nonLocal/inclinedPlane", {}, ["-angle", "35"], ["theta = 35 (-angle)", "21.2158 < theta < 31.2111"]),
-    ("nonLocal/inclinedPlane", {}, ["-depth", "1"], ["depth = 1 (-depth, in d)", "must be > 1.62057 [d]", "h_stop"]),
-    ("nonLocal/inclinedPlane", {}, ["-angle", "28", "-depth", "0.5"], ["depth = 0.5", "must be > 0.670076 [d]"]),
+    # nonLocal/inclinedPlane
+    ("nonLocal/inclinedPlane", {}, ["-angle", "90"], ["theta = 90 (-angle)", "0 < theta < 90"]),
     ("nonLocal/inclinedPlane", {}, ["-depth", "-2"], ["depth = -2 (-depth)", "must be > 0 [d]"]),
     ("nonLocal/inclinedPlane", {}, ["-cells", "3"], ["cells = 3 (-cells)", "must be an integer >= 4"]),
     ("nonLocal/inclinedPlane", {BLOCKMESH: {"h": 0}}, [], ["h = 0 (system/blockMeshDict)", "must be > 0 [m]"]),
+    ("nonLocal/inclinedPlane", {"0.orig/U": {"boundaryField/base/specularity": 0.5}}, [],
+     ["boundaryField/base/specularity", "must be equal"]),
+    ("nonLocal/inclinedPlane", {"constant/transportProperties": {"granularMuICoeffs/e_n": 0}}, [],
+     ["e_n = 0", "legal range (0, 1]"]),
     # nonLocal/shearCell
     ("nonLocal/shearCell", {}, ["-cells", "3"], ["ny = 3 (-cells)", "must be an integer >= 4"]),
     ("nonLocal/shearCell", {"constant/shearCell": {"U_w": 0}}, [], ["U_w = 0 (constant/shearCell)", "must be > 0"]),
@@ -179,6 +183,31 @@ def test_bad_parameter_is_refused_before_anything_runs(openfoam, tmp_path, tutor
     assert after == before, sorted(set(after) ^ set(before)) or [p for p in after if after[p] != before[p]]
 
 
+# The transient inclined planes: a slope outside the steady window, a layer below h_stop, are legal
+# scenes (docs/extremes.md runs 20 and 33 deg through the tutorial's Allrun), not steady ones: one
+# note line before the run, which goes on. (tutorial, options, fragments of the note)
+NOTED = [
+    ("inclinedPlane/pimpleFoam", ["-angle", "33"], ["theta = 33 (-angle) is outside 21.2158 < theta < 31.2111"]),
+    ("inclinedPlane/pimpleFoam", ["-angle", "20"], ["theta = 20 (-angle) is outside 21.2158 < theta < 31.2111"]),
+    ("inclinedPlane/interFoam", ["-angle", "10"], ["theta = 10 (-angle) is outside 21.2158 < theta < 31.2111"]),
+    ("nonLocal/inclinedPlane", ["-angle", "35"], ["theta = 35 (-angle) is outside 21.2158 < theta < 31.2111"]),
+    ("nonLocal/inclinedPlane", ["-depth", "1"], ["depth = 1 (-depth, in d) is not > 1.62057 [d]", "h_stop"]),
+    ("nonLocal/inclinedPlane", ["-angle", "28", "-depth", "0.5"], ["depth = 0.5", "is not > 0.670076 [d]"]),
+]
+
+
+@pytest.mark.parametrize(("tutorial", "args", "fragments"), NOTED,
+                         ids=[f"{t}:{' '.join(a)}" for t, a, _ in NOTED])
+def test_transient_slope_outside_the_steady_window_is_noted(openfoam, tmp_path, tutorial, args, fragments):
+    case = _copy(tmp_path, tutorial)
+    proc = _allrun(case, *args, env=_stub_env(tmp_path))
+    notes = [line for line in proc.stderr.splitlines() if ": note: " in line]
+    assert len(notes) == 1, proc.stderr
+    for fragment in fragments:
+        assert fragment in notes[0], notes[0]
+    assert "validation" in notes[0] and (case / "log.blockMesh").is_file(), proc.stderr
+
+
 # (tutorial, edits, options) that are legal: the Allrun gets past its checks to blockMesh
 ACCEPTED = [
     ("columnCollapse3D", {}, []),
@@ -187,6 +216,7 @@ ACCEPTED = [
     ("sidewallChute", {}, []),
     ("sidewallChute", {}, ["-material", "EKT", "-angle", "31", "-gap", "0.0053", "-mesh", "4"]),
     ("nonLocal/inclinedPlane", {}, ["-angle", "28", "-depth", "2", "-cells", "8"]),
+    ("inclinedPlane", {}, ["-angle", "30"]),
     ("nonLocal/shearCell", {}, ["-cells", "4"]),
     ("nonLocal/hstop", {}, []),
     ("wellPosedness", {}, ["-ny", "16"]),
@@ -205,6 +235,7 @@ def test_legal_parameters_pass_the_checks(openfoam, tmp_path, tutorial, edits, a
     logs = list(case.rglob("log.blockMesh"))
     assert proc.returncode == 1 and logs, proc.stdout[-2000:] + proc.stderr[-2000:]
     assert "the checks passed" in logs[0].read_text()
+    assert ": note: " not in proc.stderr, proc.stderr
 
 
 @pytest.mark.parametrize("tutorial", ["inclinedPlane/pimpleFoam", "inclinedPlane/interFoam"])

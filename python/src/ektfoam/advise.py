@@ -157,6 +157,16 @@ def _scratch_view(case: Path, time: str) -> Iterator[Path]:
         shutil.rmtree(view, ignore_errors=True)
 
 
+@contextlib.contextmanager
+def _named_in(case: Path, view: Path) -> Iterator[None]:
+    """A field of the scratch view that cannot be read is named as the case's postProcess output."""
+    try:
+        yield
+    except caseread.FieldReadError as exc:
+        text = str(exc).replace(str(view), f"{case} (postProcess output)")
+        raise caseread.FieldReadError(text) from None
+
+
 def _post_process(case: Path, view: Path, time: str, funcs: list[str]) -> None:
     """Run ``postProcess -funcs (funcs) -time time`` on the view; a failure names the user's case."""
     proc = subprocess.run(
@@ -178,7 +188,7 @@ def strain_rate(case: Path, time: str, ncells: int) -> np.ndarray:
     a ``grad(U)`` file in the case itself is neither read nor written.
     """
     case = Path(case)
-    with _scratch_view(case, time) as view:
+    with _scratch_view(case, time) as view, _named_in(case, view):
         _post_process(case, view, time, ["grad(U)"])
         g = caseread.tensor_field(view, time, "grad(U)")
     if g.shape[1] == 1:
@@ -218,7 +228,7 @@ def _jop_fit(m, I_lo: float, I_hi: float) -> dict[str, float]:
 
 def _geometry(case: Path, time: str, n: int) -> tuple[np.ndarray, np.ndarray]:
     """(cell centres (3, n), cell volumes (n,)) at ``time``, from OpenFOAM's postProcess in a scratch view."""
-    with _scratch_view(case, time) as view:
+    with _scratch_view(case, time) as view, _named_in(case, view):
         _post_process(case, view, time, ["writeCellCentres", "writeCellVolumes"])
         return caseread.cell_centres(view, time), caseread.scalar_field(view, time, "V", n)
 

@@ -32,6 +32,7 @@ License
 #include "ITstream.H"
 #include "OStringStream.H"
 #include "token.H"
+#include "Switch.H"
 
 #include <cctype>
 #include <cstdio>
@@ -270,6 +271,69 @@ Foam::scalar Foam::ektIO::getScalarOrDefault
 }
 
 
+Foam::string Foam::ektIO::words(const UList<word>& list)
+{
+    string s("(");
+    forAll(list, i)
+    {
+        s += (i ? " " : "") + list[i];
+    }
+    return s + ")";
+}
+
+
+Foam::string Foam::ektIO::entryText(const entry& e)
+{
+    if (e.isDict())
+    {
+        return "{...}";
+    }
+    OStringStream typed;
+    const ITstream& is = e.stream();
+    forAll(is, ti)
+    {
+        typed << (ti ? " " : "") << is[ti];
+    }
+    return typed.str();
+}
+
+
+Foam::word Foam::ektIO::readWordEntry
+(
+    const dictionary& dict,
+    const entry& e,
+    const string& meaning,
+    const string& legal
+)
+{
+    // One token, a word (or a quoted string, made a word by the reader): else
+    // OpenFOAM's reader would say "Wrong token type - expected word, found
+    // on line 12: label 1" without naming what is legal
+    bool ok = !e.isDict();
+    if (ok)
+    {
+        const ITstream& is = e.stream();
+        ok =
+            is.size() == 1
+         && (
+                is[0].isWord()
+             || is[0].isString()
+            );
+    }
+    if (!ok)
+    {
+        const string typed(entryText(e));
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << e.keyword() << "' (" << meaning.c_str() << ") = "
+            << (typed.empty() ? string("(nothing)") : typed).c_str()
+            << " is not legal: " << legal.c_str() << nl
+            << "    in dictionary " << dict.name() << nl
+            << exit(FatalIOError);
+    }
+    return dict.get<word>(e.keyword(), keyType::LITERAL);
+}
+
+
 Foam::word Foam::ektIO::getWord
 (
     const dictionary& dict,
@@ -286,7 +350,7 @@ Foam::word Foam::ektIO::getWord
             << "    in dictionary " << dict.name() << nl
             << exit(FatalIOError);
     }
-    return dict.get<word>(key, keyType::LITERAL);
+    return readWordEntry(dict, *ePtr, meaning, "legal " + key + " is one word");
 }
 
 
@@ -294,10 +358,47 @@ Foam::word Foam::ektIO::getWordOrDefault
 (
     const dictionary& dict,
     const word& key,
-    const word& deflt
+    const word& deflt,
+    const string& meaning
 )
 {
-    return dict.getOrDefault<word>(key, deflt, keyType::LITERAL);
+    const entry* ePtr = find(dict, key);
+    if (!ePtr)
+    {
+        return deflt;
+    }
+    return readWordEntry
+    (
+        dict, *ePtr, meaning, "legal " + key + " is one word (a name)"
+    );
+}
+
+
+bool Foam::ektIO::getSwitch
+(
+    const dictionary& dict,
+    const word& key,
+    const bool deflt,
+    const string& meaning
+)
+{
+    const entry* ePtr = find(dict, key);
+    if (!ePtr)
+    {
+        return deflt;
+    }
+    const string legal("legal " + key + " is on or off");
+    const word value(readWordEntry(dict, *ePtr, meaning, legal));
+    const Switch sw(value, true);
+    if (!sw.valid())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' (" << meaning.c_str() << ") = " << value
+            << " is not legal: " << legal.c_str() << nl
+            << "    in dictionary " << dict.name() << nl
+            << exit(FatalIOError);
+    }
+    return bool(sw);
 }
 
 
@@ -311,7 +412,8 @@ Foam::word Foam::ektIO::getSelector
 {
     // The messages of getEnum, for a list of registered names
     const wordList legal(names);
-    if (!find(dict, key))
+    const entry* ePtr = find(dict, key);
+    if (!ePtr)
     {
         FatalIOErrorInFunction(dict)
             << "Missing required entry '" << key << "' (" << meaning.c_str()
@@ -319,7 +421,9 @@ Foam::word Foam::ektIO::getSelector
             << "    in dictionary " << dict.name() << nl
             << exit(FatalIOError);
     }
-    const word value(dict.get<word>(key, keyType::LITERAL));
+    OStringStream legalText;
+    legalText << "legal " << key << " is one of " << flatOutput(legal);
+    const word value(readWordEntry(dict, *ePtr, meaning, legalText.str()));
     if (!legal.found(value))
     {
         FatalIOErrorInFunction(dict)

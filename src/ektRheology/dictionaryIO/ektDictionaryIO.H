@@ -75,6 +75,7 @@ SourceFiles
 #include "dimensionSet.H"
 #include "HashSet.H"
 #include "Enum.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -170,15 +171,48 @@ scalar readScalarEntry
     const string& meaning
 );
 
+//- A list of words for messages: "(a b c)" (flatOutput writes "3(a b c)")
+string words(const UList<word>& list);
+
+//- The tokens of an entry as the user typed them, for messages
+//- ("{...}" for a sub-dictionary)
+string entryText(const entry& e);
+
+//- The word of an entry that is known to exist: FatalIOError naming the
+//- key, what was typed and what is legal when it is not one word (a
+//- number, a list, a sub-dictionary, nothing): every word reader of ektFoam
+//- goes through here, so none shows OpenFOAM's token error instead
+word readWordEntry
+(
+    const dictionary& dict,
+    const entry& e,
+    const string& meaning,
+    const string& legal
+);
+
 //- Read a word; FatalIOError naming the key if missing or not a word
 word getWord(const dictionary& dict, const word& key, const string& meaning);
 
-//- Read a word or return deflt when the key is absent
+//- Read a word or return deflt when the key is absent (FatalIOError
+//- naming the key, what was typed and legal when it is not a word)
 word getWordOrDefault
 (
     const dictionary& dict,
     const word& key,
-    const word& deflt
+    const word& deflt,
+    const string& meaning = "a name"
+);
+
+//- Read an on/off entry (the words of OpenFOAM's Switch: on/off,
+//- true/false, yes/no) or return deflt when the key is absent;
+//- FatalIOError naming the key, what was typed and "legal <key> is on or
+//- off" for anything else (a number such as 1, another word, a list)
+bool getSwitch
+(
+    const dictionary& dict,
+    const word& key,
+    const bool deflt,
+    const string& meaning
 );
 
 //- Read an enumeration by name; FatalIOError naming the key, the value
@@ -206,7 +240,9 @@ EnumType getEnum
             << "    in dictionary " << dict.name() << nl
             << exit(FatalIOError);
     }
-    const word value(dict.get<word>(key, keyType::LITERAL));
+    OStringStream legal;
+    legal << "legal " << key << " is one of " << flatOutput(names.sortedToc());
+    const word value(readWordEntry(dict, *ePtr, meaning, legal.str()));
     if (!names.found(value))
     {
         FatalIOErrorInFunction(dict)

@@ -88,7 +88,8 @@ Foam::granularRheology::keywordReference()
         },
         {
             "law",
-            "the mu(I) curve",
+            "the mu(I) curve (granularEKT: EKTdirect or EKTtable, whose"
+            " theory gives its closures)",
             "@law",
             "required"
         },
@@ -159,7 +160,8 @@ Foam::granularRheology::keywordReference()
             "mu_inf",
             "JopForterrePouliquen: high-I term of Barker & Gray (2017),"
             " mu = (mu_s I_0 + mu_2 I + mu_inf I^2)/(I_0 + I) [-]",
-            ">= 0",
+            "0 <= mu_inf <= 1 (mu -> mu_inf I at large I: finite up to"
+            " the largest I)",
             "0"
         },
         {
@@ -176,7 +178,8 @@ Foam::granularRheology::keywordReference()
         },
         {
             "regularisation",
-            "gammaDot -> 0",
+            "gammaDot -> 0 (granularEKT: none, it caps nu_eff at"
+            " nuEffMax; the keywords of the others are refused)",
             "@regularisation",
             "required"
         },
@@ -252,7 +255,9 @@ Foam::granularRheology::keywordReference()
         },
         {
             "writeFields",
-            "optional output fields",
+            "optional output fields (granularEKT: I and pressure; its"
+            " stress ratio and volume fraction are muEKT and nuEKT, always"
+            " written)",
             "@writeFields",
             "`()`"
         },
@@ -261,7 +266,9 @@ Foam::granularRheology::keywordReference()
             "Theta",
             "granularEKT (in granularEKTCoeffs): granular temperature field"
             " [m2/s2], read from 0/<Theta>",
-            "a volScalarField [0 2 -2 0 0 0 0]",
+            "a volScalarField [0 2 -2 0 0 0 0] of its own (not the"
+            " pressure's), values 0 <= Theta < c^2 = 8.987551787e16 in"
+            " every cell and boundary face (checked when read)",
             "`Theta`"
         },
         {

@@ -331,23 +331,11 @@ Foam::granularRheology::readWriteFields(const dictionary& coeffs)
          && ePtr->stream()[1].pToken() == token::BEGIN_LIST;
         if (!isList && !isSizedList)
         {
-            OStringStream typed;
-            if (ePtr->isStream())
-            {
-                const ITstream& is = ePtr->stream();
-                forAll(is, ti)
-                {
-                    typed << (ti ? " " : "") << is[ti];
-                }
-            }
-            else
-            {
-                typed << "{...}";
-            }
+            const string typed(ektIO::entryText(*ePtr));
             FatalIOErrorInFunction(coeffs)
-                << "Entry 'writeFields' is '" << typed.str().c_str()
+                << "Entry 'writeFields' is '" << typed.c_str()
                 << "', not a list: write it in parentheses, e.g."
-                << " writeFields (" << typed.str().c_str() << ");"
+                << " writeFields (" << typed.c_str() << ");"
                 << nl << nl << "Valid fields: "
                 << flatOutput(outputFieldNames.sortedToc()) << nl
                 << "    in dictionary " << coeffs.name() << nl
@@ -465,7 +453,13 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
         "pressure floor applied before forming I [Pa]",
         1e-3
     );
-    const word pName(ektIO::getWordOrDefault(coeffs, "pressure", "p"));
+    const word pName
+    (
+        ektIO::getWordOrDefault
+        (
+            coeffs, "pressure", "p", "name of the pressure field"
+        )
+    );
 
     // I = gammaDot d sqrt(rho_p/p_Pa) <= gammaDot d sqrt(rho_p/pMin): the
     // factor must be finite (the law then takes any finite I)
@@ -499,7 +493,10 @@ void Foam::granularRheology::read(const dictionary& viscosityProperties)
             " (interface alphaWeighted) [-]",
             alphaSmall
         );
-        alphaName = ektIO::getWordOrDefault(coeffs, "alphaField", alphaName);
+        alphaName = ektIO::getWordOrDefault
+        (
+            coeffs, "alphaField", alphaName, "the granular phase fraction field"
+        );
     }
 
     // Optional output: the names now, whether the law defines them below
@@ -559,7 +556,7 @@ void Foam::granularRheology::evaluate
     const scalar pFactor = kinematic ? rho_ : 1.0;
     const scalar big = std::numeric_limits<scalar>::max();
     // |p| above this overflows rho p (kinematic p): held at the largest Pa
-    const scalar pSafe = big/pFactor;
+    const scalar pSafe = (pFactor > 1) ? big/pFactor : big;
     label nPFloor = 0;
 
     for (label i = 0; i < n; ++i)
@@ -588,7 +585,13 @@ void Foam::granularRheology::evaluate
     const scalar rRho = 1/rho_;
     for (label i = 0; i < n; ++i)
     {
-        nu[i] = max(mu[i], muRest_)*pPa[i]*rRho;
+        // mu > 1 only for a law whose mu grows without bound
+        // (JopForterrePouliquen with mu_inf, mu ~ mu_inf I): the stress held
+        // at the largest double there, not overflowed (SIGFPE)
+        const scalar m = max(mu[i], muRest_);
+        const scalar s =
+            (rRho <= 1 || pPa[i] <= big/rRho) ? pPa[i]*rRho : big;
+        nu[i] = (m <= 1 || s <= big/m) ? m*s : big;
     }
     if (phaseAlpha)
     {

@@ -58,7 +58,7 @@ JohnsonJacksonEKTSlipFvPatchVectorField
 )
 :
     partialSlipFvPatchVectorField(p, iF),
-    coeffs_(ektWall::read(dict, typeName, false))
+    coeffs_(ektWall::read(dict, typeName, false, wordList({"refValue"})))
 {
     // No slip until the model's nuEKT exists; refValue: the wall velocity
     refValue() = Zero;      // left unset by partialSlip's (p, iF) constructor

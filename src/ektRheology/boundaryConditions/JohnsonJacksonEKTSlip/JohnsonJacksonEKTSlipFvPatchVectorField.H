@@ -56,6 +56,11 @@ Usage
         nu_max      | packing of the wall's g0, (0.4, 0.64) | no  | nu_s
         refValue    | wall velocity [m/s], tangential       | no  | (0 0 0)
     \endtable
+    Any other entry (a misspelling, restitution: the slip stress has none,
+    it belongs to JohnsonJacksonEKTTheta) is a FatalIOError naming it and
+    the legal ones; write() writes back every entry read.  With
+    JohnsonJacksonEKTTheta on the same patch of Theta, specularity and
+    nu_max must be the same (granularEKT checks it when it is read).
     \verbatim
     base
     {
@@ -170,6 +175,12 @@ public:
 
 
     // Member Functions
+
+        //- The Johnson-Jackson coefficients
+        const ektWall::coefficients& coefficients() const
+        {
+            return coeffs_;
+        }
 
         //- Update the slip fraction
         virtual void updateCoeffs();

@@ -54,6 +54,10 @@ Usage
         restitution | particle-wall restitution e_w, [0, 1] | yes |
         nu_max      | packing of the wall's g0, (0.4, 0.64) | no  | nu_s
     \endtable
+    Any other entry (a misspelling) is a FatalIOError naming it and the
+    legal ones; write() writes back every entry read.  With
+    JohnsonJacksonEKTSlip on the same patch of U, specularity and nu_max
+    must be the same (granularEKT checks it when it is read).
     \verbatim
     base
     {
@@ -162,6 +166,12 @@ public:
 
 
     // Member Functions
+
+        //- The Johnson-Jackson coefficients
+        const ektWall::coefficients& coefficients() const
+        {
+            return coeffs_;
+        }
 
         //- Update the coefficients of the mixed condition
         virtual void updateCoeffs();

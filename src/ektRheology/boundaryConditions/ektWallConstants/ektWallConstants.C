@@ -35,6 +35,8 @@ License
 #include "fvMesh.H"
 #include "Time.H"
 #include "volFields.H"
+#include "OStringStream.H"
+#include "FlatOutput.H"
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
@@ -42,9 +44,32 @@ Foam::ektWall::coefficients Foam::ektWall::read
 (
     const dictionary& dict,
     const word& patchType,
-    const bool withRestitution
+    const bool withRestitution,
+    const wordList& extraKeys
 )
 {
+    // Every entry is one the condition reads (and writes back): a
+    // misspelling would otherwise be dropped silently, the default used
+    wordHashSet legal({"type", "patchType", "value", "specularity", "nu_max"});
+    if (withRestitution)
+    {
+        legal.insert("restitution");
+    }
+    legal.insert(extraKeys);
+    if (!withRestitution && ektIO::find(dict, "restitution"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'restitution' of boundary condition " << patchType
+            << " would not be applied: the slip condition has no wall"
+            << " restitution (Johnson & Jackson's slip stress depends on"
+            << " specularity and nu_max only); e_w belongs to"
+            << " JohnsonJacksonEKTTheta on this patch of Theta. Legal keywords"
+            << " here: " << ektIO::words(legal.sortedToc()).c_str() << nl
+            << "    in dictionary " << dict.name() << nl
+            << exit(FatalIOError);
+    }
+    ektIO::checkKeywords(dict, legal, "boundary condition " + patchType);
+
     coefficients c;
     c.specularity = ektIO::getScalar
     (
@@ -88,6 +113,56 @@ void Foam::ektWall::write
     if (c.nuMax > 0)
     {
         os.writeEntry("nu_max", c.nuMax);
+    }
+}
+
+
+void Foam::ektWall::checkPair
+(
+    const word& patchName,
+    const word& UName,
+    const coefficients& slip,
+    const word& ThetaName,
+    const coefficients& flux,
+    const scalar nuS
+)
+{
+    auto same = [](const scalar a, const scalar b)
+    {
+        return std::abs(a - b) <= 1e-12*max(std::abs(a), std::abs(b));
+    };
+    auto nuMaxText = [&](const coefficients& c)
+    {
+        return
+            c.nuMax > 0
+          ? "nu_max " + ektIO::num(c.nuMax)
+          : "no nu_max (the material's nu_s = " + ektIO::num(nuS) + ")";
+    };
+    const scalar nuU = slip.nuMax > 0 ? slip.nuMax : nuS;
+    const scalar nuT = flux.nuMax > 0 ? flux.nuMax : nuS;
+    OStringStream what;
+    if (!same(slip.specularity, flux.specularity))
+    {
+        what<< "specularity " << ektIO::num(slip.specularity).c_str()
+            << " on " << UName << " and "
+            << ektIO::num(flux.specularity).c_str() << " on " << ThetaName;
+    }
+    if (!same(nuU, nuT))
+    {
+        what<< (what.str().empty() ? "" : "; ") << nuMaxText(slip).c_str()
+            << " on " << UName << " and " << nuMaxText(flux).c_str()
+            << " on " << ThetaName;
+    }
+    if (!what.str().empty())
+    {
+        FatalErrorInFunction
+            << "Patch " << patchName << ": JohnsonJacksonEKTSlip on "
+            << UName << " and JohnsonJacksonEKTTheta on " << ThetaName
+            << " describe one wall with two collision models: "
+            << what.str().c_str() << "; legal: the same specularity and"
+            << " nu_max in both (the slip stress and the energy flux are"
+            << " Johnson & Jackson's for one wall)" << nl
+            << exit(FatalError);
     }
 }
 

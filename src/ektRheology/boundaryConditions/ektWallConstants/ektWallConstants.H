@@ -61,16 +61,35 @@ struct coefficients
     scalar nuMax;
 };
 
-//- Read and check the coefficients (restitution only if withRestitution)
+//- Read and check the coefficients (restitution only if withRestitution);
+//- the patch dictionary may hold only what the condition reads (type,
+//- patchType, value, the coefficients and the condition's own extra
+//- keywords, e.g. refValue): any other entry, a misspelling or restitution
+//- on the slip condition, is a FatalIOError naming it and the legal ones
 coefficients read
 (
     const dictionary& dict,
     const word& patchType,
-    const bool withRestitution
+    const bool withRestitution,
+    const wordList& extraKeys = wordList()
 );
 
-//- Write them
+//- Write them (every entry read: specularity, restitution if
+//- withRestitution, nu_max if given)
 void write(Ostream& os, const coefficients& c, const bool withRestitution);
+
+//- FatalError when the slip condition of U and the energy-flux condition
+//- of Theta on the same patch have different specularity or nu_max (nuS:
+//- the material's, the default of nu_max)
+void checkPair
+(
+    const word& patchName,
+    const word& UName,
+    const coefficients& slip,
+    const word& ThetaName,
+    const coefficients& flux,
+    const scalar nuS
+);
 
 //- The model's constants; false before the model exists (FatalError if
 //- the time loop already runs)

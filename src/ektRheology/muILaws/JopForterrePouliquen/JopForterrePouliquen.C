@@ -51,6 +51,12 @@ namespace muILaws
 const Foam::scalar Foam::muILaws::JopForterrePouliquen::searchEndI = 1e3;
 
 
+const char* const Foam::muILaws::JopForterrePouliquen::meaningMuInf =
+    "high-I term of Barker & Gray (2017), mu -> mu_inf I at large I [-];"
+    " a slope of the order of 0.05 (OpenFOAM-muI's muIreg), at most 1 so that"
+    " mu(I) <= mu_2 + I is finite for every I";
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::muILaws::JopForterrePouliquen::JopForterrePouliquen
@@ -99,8 +105,8 @@ Foam::muILaws::JopForterrePouliquen::JopForterrePouliquen
             coeffs,
             "mu_inf",
             dimless,
-            ektIO::range::ge(0),
-            "high-I term of Barker & Gray (2017) [-]",
+            ektIO::range::closed(0, 1),
+            meaningMuInf,
             0
         )
     )
@@ -126,11 +132,12 @@ void Foam::muILaws::JopForterrePouliquen::evaluate
         undefined("the correlation length L(I)");
     }
 
+    // The form of mu(I) above: finite up to the largest double
     const scalar dmu = mu2_ - muS_;
     const scalar mI = muInf_;
     forAll(I, i)
     {
-        mu[i] = muS_ + (dmu + mI*I[i])*I[i]/(I[i] + I0_);
+        mu[i] = muS_ + (dmu + mI*I[i])*(I[i]/(I[i] + I0_));
     }
 }
 

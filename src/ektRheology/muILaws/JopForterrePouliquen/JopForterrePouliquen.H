@@ -51,7 +51,7 @@ Usage
         mu_s    0.38;     // static friction coefficient [-], mu_s > 0
         mu_2    0.64;     // limiting friction coefficient [-], mu_2 > mu_s
         I_0     0.279;    // inertial number scale [-], I_0 > 0
-        mu_inf  0;        // optional: high-I term [-], >= 0 (default 0)
+        mu_inf  0;        // optional: high-I term [-], 0 ... 1 (default 0)
     \endverbatim
     mu_s, mu_2 and I_0 are required (glass beads values of the reference
     shown).  OpenFOAM-muI's muIreg is this law with mu_inf and
@@ -115,6 +115,9 @@ public:
     //- Upper end of the search for the well-posed window (BarkerGray)
     static const scalar searchEndI;
 
+    //- What mu_inf is and why it is at most 1 (the read-time message)
+    static const char* const meaningMuInf;
+
 
     // Constructors
 
@@ -143,16 +146,23 @@ public:
             return muS_;
         }
 
+        //- mu = mu_s + (mu_2 - mu_s + mu_inf I) r, r = I/(I + I_0) in
+        //- [0, 1]: no product larger than mu_inf I <= I (mu_inf <= 1), so
+        //- finite for every I up to the largest double (the kernel's
+        //- I -> inf), where the form (.. + mu_inf I) I/(I + I_0) overflowed
+        //- above I ~ 1e154
         virtual scalar mu(const scalar I) const
         {
-            return muS_ + ((mu2_ - muS_) + muInf_*I)*I/(I + I0_);
+            return muS_ + ((mu2_ - muS_) + muInf_*I)*(I/(I + I0_));
         }
 
+        //- r ((mu_2 - mu_s)(1 - r) + mu_inf (I + I_0 r)), the same
+        //- derivative without I^2 or I^3
         virtual scalar dmudlnI(const scalar I) const
         {
             const scalar den = I + I0_;
-            return
-                I*((mu2_ - muS_)*I0_ + muInf_*I*(I + 2*I0_))/(den*den);
+            const scalar r = I/den;
+            return r*((mu2_ - muS_)*(I0_/den) + muInf_*(I + I0_*r));
         }
 
         //- searchEndI: the law is defined for every I >= 0

@@ -32,6 +32,7 @@ License
 #include "addToRunTimeSelectionTable.H"
 
 #include <cmath>
+#include <limits>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -76,11 +77,18 @@ void Foam::granularRegularisations::Papanastasiou::nu
     label&
 ) const
 {
+    // m gammaDot held below the largest double (exp(-z) is 0 long before);
+    // tau m factor held at the largest double (a stress near it, e.g. the
+    // high-I term of JopForterrePouliquen at huge I, with m > 1)
+    const scalar big = std::numeric_limits<scalar>::max();
+    const scalar gSafe = (m_ > 1) ? big/m_ : big;
     forAll(tau, i)
     {
-        const scalar z = m_*gammaDot[i];
+        const scalar g = gammaDot[i];
+        const scalar z = (g <= gSafe) ? m_*g : big;
         const scalar factor = (z > 1e-8) ? -std::expm1(-z)/z : 1 - 0.5*z;
-        nu[i] = tau[i]*m_*factor;
+        const scalar mf = m_*factor;
+        nu[i] = (mf <= 1 || tau[i] <= big/mf) ? tau[i]*mf : big;
     }
 }
 

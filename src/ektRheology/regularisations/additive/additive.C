@@ -32,6 +32,7 @@ License
 #include "addToRunTimeSelectionTable.H"
 
 #include <cmath>
+#include <limits>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -76,10 +77,20 @@ void Foam::granularRegularisations::additive::nu
     label&
 ) const
 {
-    const scalar d2 = delta_*delta_;
+    // (gammaDot^2 + delta^2)^1/2 with std::hypot where a square would
+    // overflow (above 1e150), tau/q held at the largest double (q < 1 and a
+    // stress near the largest double): finite for every finite input
+    const scalar big = std::numeric_limits<scalar>::max();
+    const bool smallDelta = delta_ < 1e150;
+    const scalar d2 = smallDelta ? delta_*delta_ : 0;
     forAll(tau, i)
     {
-        nu[i] = tau[i]/std::sqrt(gammaDot[i]*gammaDot[i] + d2);
+        const scalar g = gammaDot[i];
+        const scalar q =
+            (smallDelta && g < 1e150)
+          ? std::sqrt(g*g + d2)
+          : std::hypot(g, delta_);
+        nu[i] = (q >= 1 || tau[i] <= big*q) ? tau[i]/q : big;
     }
 }
 

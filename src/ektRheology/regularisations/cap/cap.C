@@ -31,6 +31,8 @@ License
 #include "dimensionSets.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include <limits>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -85,10 +87,15 @@ void Foam::granularRegularisations::cap::nu
     label& nLower
 ) const
 {
+    // nuMax gammaDot overflows above gSafe (nuMax > 1): there the same test
+    // as a quotient, so that huge strain rates stay finite
+    const scalar big = std::numeric_limits<scalar>::max();
+    const scalar gSafe = (nuMax_ > 1) ? big/nuMax_ : big;
     forAll(tau, i)
     {
         // The cap is tested as a product: no tau/0 where gammaDot = 0
-        if (tau[i] >= nuMax_*gammaDot[i])
+        const scalar g = gammaDot[i];
+        if ((g <= gSafe) ? (tau[i] >= nuMax_*g) : (g <= tau[i]/nuMax_))
         {
             nu[i] = nuMax_;
             ++nUpper;

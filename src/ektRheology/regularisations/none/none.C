@@ -30,6 +30,8 @@ License
 #include "none.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include <limits>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -65,10 +67,14 @@ void Foam::granularRegularisations::none::nu
     label&
 ) const
 {
+    // nuLimit gammaDot overflows above gSafe: there the same test as a
+    // quotient (nuLimit > 1), so that huge strain rates stay finite
+    const scalar gSafe = std::numeric_limits<scalar>::max()/nuLimit;
     forAll(tau, i)
     {
         // Written as a product: tau/0 is never formed
-        if (tau[i] >= nuLimit*gammaDot[i])
+        const scalar g = gammaDot[i];
+        if ((g <= gSafe) ? (tau[i] >= nuLimit*g) : (g <= tau[i]/nuLimit))
         {
             nu[i] = nuLimit;
             ++nUpper;

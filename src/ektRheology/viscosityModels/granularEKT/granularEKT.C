@@ -38,6 +38,12 @@ License
 #include "fvMesh.H"
 #include "Time.H"
 #include "lduMatrix.H"
+#include "JohnsonJacksonEKTSlipFvPatchVectorField.H"
+#include "JohnsonJacksonEKTThetaFvPatchScalarField.H"
+#include "OStringStream.H"
+#include "FlatOutput.H"
+
+#include <limits>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -60,6 +66,19 @@ const Foam::word Foam::viscosityModels::granularEKT::coeffsName
     "granularEKTCoeffs"
 );
 
+
+const Foam::wordList Foam::viscosityModels::granularEKT::lawNames
+({
+    "EKTdirect", "EKTtable"
+});
+
+
+// c^2 [m2/s2] (c = 299792458 m/s)
+const Foam::scalar Foam::viscosityModels::granularEKT::ThetaLimit
+(
+    8.987551787368176e16
+);
+
 namespace
 {
     // The keywords of granularEKTCoeffs (ektEval -keywords lists them)
@@ -70,33 +89,6 @@ namespace
         {"Theta", "ThetaMin", "nuEffMax", "nThetaIter", "conduction",
          "ddtTheta"}
     );
-
-    // A Switch-like entry: on/off, true/false, yes/no
-    bool getSwitch
-    (
-        const Foam::dictionary& dict,
-        const Foam::word& key,
-        const bool deflt
-    )
-    {
-        using namespace Foam;
-        const entry* ePtr = ektIO::find(dict, key);
-        if (!ePtr)
-        {
-            return deflt;
-        }
-        const word value(dict.get<word>(key, keyType::LITERAL));
-        const Switch sw(value, true);
-        if (!sw.valid())
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry '" << key << "' = " << value << " is not legal:"
-                << " legal " << key << " is on or off" << nl
-                << "    in dictionary " << dict.name() << nl
-                << exit(FatalIOError);
-        }
-        return bool(sw);
-    }
 
     // The names a table of OpenFOAM's run-time selection knows, sorted
     template<class Table>
@@ -137,14 +129,15 @@ namespace
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-Foam::IOobject Foam::viscosityModels::granularEKT::ThetaIO
+const Foam::dictionary&
+Foam::viscosityModels::granularEKT::checkMuICoeffs
 (
-    const dictionary& viscosityProperties,
-    const volVectorField& U
+    const dictionary& viscosityProperties
 )
 {
     // Before anything else of the model: in interFoam the missing 0/Theta
-    // would be reported first and hide the real problem
+    // (or a keyword of the phase's coefficients) would be reported first
+    // and hide the real problem
     if (viscosityProperties.parent().found("phases", keyType::LITERAL))
     {
         FatalIOErrorInFunction(viscosityProperties)
@@ -158,14 +151,287 @@ Foam::IOobject Foam::viscosityModels::granularEKT::ThetaIO
             << " mu(I) of the same theory)" << nl
             << exit(FatalIOError);
     }
-    word name("Theta");
-    if (viscosityProperties.isDict(coeffsName))
+    const word& cn = granularRheology::coeffsName;
+    if (!viscosityProperties.isDict(cn))
     {
-        name = ektIO::getWordOrDefault
-        (
-            viscosityProperties.subDict(coeffsName), "Theta", "Theta"
-        );
+        return viscosityProperties;     // granularRheology says what to write
     }
+    const dictionary& coeffs = viscosityProperties.subDict(cn);
+
+    // The rule: every keyword granularMuI reads from granularMuICoeffs is
+    // either applied by granularEKT or refused here with the reason and the
+    // legal set. granularEKT applies these (the grains, the bulk density,
+    // the pressure and its floor, the theory of the law, the output list):
+    const wordHashSet applied
+    ({
+        "d", "rho_p", "rho", "law", "e_n", "mu_p", "pressure", "pMin",
+        "regularisation", "lowIRegularisation", "writeFields"
+    });
+
+    // The law: its theory gives the closures (c1 ... c4, nu_s)
+    const entry* lawPtr = ektIO::find(coeffs, "law");
+    if (lawPtr)
+    {
+        OStringStream legal;
+        legal
+            << "legal law for granularEKT is one of "
+            << ektIO::words(lawNames).c_str();
+        const word law
+        (
+            ektIO::readWordEntry
+            (
+                coeffs, *lawPtr, "the mu(I) curve", legal.str()
+            )
+        );
+        if (!lawNames.found(law) && muILaw::names().found(law))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Entry 'law' = " << law << " is not legal for transportModel"
+                << " granularEKT: it takes its closures from extended kinetic"
+                << " theory (e_n, mu_p), and law " << law
+                << (
+                       law == "tableFile"
+                     ? " would read a table that granularEKT does not apply"
+                     : " has no theory"
+                   )
+                << "; " << legal.str().c_str() << nl
+                << "    in dictionary " << coeffs.name() << nl
+                << exit(FatalIOError);
+        }
+    }
+
+    // Regularisation: granularEKT forms nu_eff from Theta and caps it itself
+    const entry* regPtr = ektIO::find(coeffs, "regularisation");
+    const word reg
+    (
+        regPtr
+      ? ektIO::readWordEntry
+        (
+            coeffs, *regPtr, "the regularisation of gammaDot -> 0",
+            "legal regularisation for granularEKT is none"
+        )
+      : word::null
+    );
+    if (reg != "none")
+    {
+        DynamicList<word> regKeys;
+        const HashTable<wordList>& regs =
+            ektIO::keywordTable(granularRegularisation::keyword());
+        forAllConstIters(regs, iter)
+        {
+            for (const word& key : iter.val())
+            {
+                if (ektIO::find(coeffs, key) && !regKeys.found(key))
+                {
+                    regKeys.append(key);
+                }
+            }
+        }
+        OStringStream remove;
+        if (regKeys.size())
+        {
+            remove << " and remove " << ektIO::words(regKeys).c_str();
+        }
+        FatalIOErrorInFunction(coeffs)
+            << "transportModel granularEKT forms nu_eff from Theta and caps"
+            << " it at nuEffMax (" << coeffsName << "): "
+            << (
+                   regPtr
+                 ? "'regularisation " + reg + "' would be reported and not"
+                   " applied"
+                 : string("entry 'regularisation' is missing")
+               ).c_str()
+            << "; legal regularisation for granularEKT is none"
+            << " (write regularisation none;" << remove.str().c_str() << ")"
+            << nl << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+
+    // The low-I branch of a mu(I) curve
+    const entry* lowIPtr = ektIO::find(coeffs, "lowIRegularisation");
+    if (lowIPtr)
+    {
+        const word lowI
+        (
+            ektIO::readWordEntry
+            (
+                coeffs, *lowIPtr, "the well-posed low-I branch",
+                "legal lowIRegularisation for granularEKT is none"
+            )
+        );
+        if (lowI != "none")
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Entry 'lowIRegularisation' = " << lowI << " would not be"
+                << " applied by transportModel granularEKT (it forms its"
+                << " stress from Theta, not from a mu(I) curve); legal"
+                << " lowIRegularisation for granularEKT is none" << nl
+                << "    in dictionary " << coeffs.name() << nl
+                << exit(FatalIOError);
+        }
+    }
+
+    // Keywords granularMuI reads and granularEKT would not apply, and why
+    HashTable<string> why;
+    {
+        const HashTable<wordList>& regs =
+            ektIO::keywordTable(granularRegularisation::keyword());
+        forAllConstIters(regs, iter)
+        {
+            for (const word& key : iter.val())
+            {
+                why.set
+                (
+                    key,
+                    "a keyword of regularisation " + iter.key()
+                  + ": granularEKT applies none (its cap is nuEffMax in "
+                  + coeffsName + ")"
+                );
+            }
+        }
+        for (const word& key : muILaw::keywords("EKTtable"))
+        {
+            if (!applied.found(key))
+            {
+                why.set
+                (
+                    key,
+                    "the table of law EKTtable: granularEKT takes its"
+                    " closures from the theory (e_n, mu_p), not from a table"
+                );
+            }
+        }
+        for
+        (
+            const word& key
+          : muILaws::lowIBarkerGray::keywords
+            (
+                muILaws::lowIBarkerGray::lowIType::BarkerGray
+            )
+        )
+        {
+            if (!applied.found(key))
+            {
+                why.set
+                (
+                    key,
+                    "the low-I branch of lowIRegularisation BarkerGray:"
+                    " granularEKT has no mu(I) curve"
+                );
+            }
+        }
+        for
+        (
+            const word& key
+          : granularRheology::interfaceKeywords
+            (
+                granularRheology::interfaceType::alphaWeighted
+            )
+        )
+        {
+            why.set
+            (
+                key,
+                "interFoam's interface treatment: granularEKT is single-phase"
+            );
+        }
+    }
+    DynamicList<word> ignored, unknown;
+    for (const word& key : coeffs.sortedToc())
+    {
+        if (!applied.found(key))
+        {
+            (why.found(key) ? ignored : unknown).append(key);
+        }
+    }
+    if (ignored.size())
+    {
+        OStringStream reasons;
+        for (const word& key : ignored)
+        {
+            reasons << "    '" << key << "': " << why[key].c_str() << nl;
+        }
+        FatalIOErrorInFunction(coeffs)
+            << "Keyword(s) " << ektIO::words(ignored).c_str() << " of "
+            << cn
+            << " would be read and not applied by transportModel granularEKT;"
+            << " remove them. Legal keywords for granularEKT here: "
+            << ektIO::words(applied.sortedToc()).c_str() << nl
+            << reasons.str().c_str()
+            << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+    if (unknown.size())
+    {
+        ektIO::checkKeywords(coeffs, applied, "transportModel granularEKT");
+    }
+    return viscosityProperties;
+}
+
+
+Foam::word Foam::viscosityModels::granularEKT::ThetaName
+(
+    const dictionary& viscosityProperties
+)
+{
+    if (!viscosityProperties.isDict(coeffsName))
+    {
+        return "Theta";
+    }
+    return ektIO::getWordOrDefault
+    (
+        viscosityProperties.subDict(coeffsName), "Theta", "Theta",
+        "name of the granular temperature field"
+    );
+}
+
+
+Foam::IOobject Foam::viscosityModels::granularEKT::ThetaIO
+(
+    const dictionary& viscosityProperties,
+    const volVectorField& U
+) const
+{
+    const word name(ThetaName(viscosityProperties));
+    const dictionary& where =
+        viscosityProperties.isDict(coeffsName)
+      ? viscosityProperties.subDict(coeffsName)
+      : viscosityProperties;
+
+    // A field of its own: not the pressure (pressure Theta, or Theta p, made
+    // the model read the one as the other), not a field the solver or the
+    // model has already (U, p, phi, nu, nuEKT, ...)
+    if (name == rheology_.pressureName())
+    {
+        FatalIOErrorInFunction(where)
+            << "Entry 'Theta' = " << name << " of " << coeffsName
+            << " (the granular temperature field) and entry 'pressure' = "
+            << rheology_.pressureName() << " of "
+            << granularRheology::coeffsName << " name the same field; legal:"
+            << " two fields, Theta a name other than the pressure's (default"
+            << " Theta), pressure the solver's pressure (default p)" << nl
+            << "    in dictionary " << where.name() << nl
+            << exit(FatalIOError);
+    }
+    const wordList own({"nuEKT", "muEKT", "ellEKT", name_});
+    const regIOobject* existing =
+        U.mesh().findObject<regIOobject>(name);
+    if (existing || own.found(name))
+    {
+        FatalIOErrorInFunction(where)
+            << "Entry 'Theta' = " << name << " of " << coeffsName
+            << " (the granular temperature field) names a field that exists"
+            << " already ("
+            << (
+                   existing
+                 ? "a " + existing->type() + " of the solver or the model"
+                 : string("a field granularEKT writes")
+               ).c_str()
+            << "); legal: a name of its own, e.g. Theta (the default)" << nl
+            << "    in dictionary " << where.name() << nl
+            << exit(FatalIOError);
+    }
+
     IOobject io
     (
         name,
@@ -189,6 +455,171 @@ Foam::IOobject Foam::viscosityModels::granularEKT::ThetaIO
             << exit(FatalError);
     }
     return io;
+}
+
+
+void Foam::viscosityModels::granularEKT::checkTheta() const
+{
+    checkFieldValues
+    (
+        Theta_,
+        ektIO::range(0, true, ThetaLimit, false),
+        "m2/s2",
+        "a granular temperature is not negative, and Theta^1/2, a"
+        " fluctuation speed, is below the speed of light"
+    );
+}
+
+
+void Foam::viscosityModels::granularEKT::checkWallPairs() const
+{
+    const scalar nuS = closures_->nu_s();
+    forAll(U_.boundaryField(), patchi)
+    {
+        const auto* slip =
+            isA<JohnsonJacksonEKTSlipFvPatchVectorField>
+            (
+                U_.boundaryField()[patchi]
+            );
+        const auto* flux =
+            isA<JohnsonJacksonEKTThetaFvPatchScalarField>
+            (
+                Theta_.boundaryField()[patchi]
+            );
+        if (slip && flux)
+        {
+            ektWall::checkPair
+            (
+                U_.mesh().boundaryMesh()[patchi].name(),
+                U_.name(), slip->coefficients(),
+                Theta_.name(), flux->coefficients(),
+                nuS
+            );
+        }
+    }
+}
+
+
+void Foam::viscosityModels::granularEKT::checkWriteFields
+(
+    const dictionary& viscosityProperties
+) const
+{
+    // What granularEKT computes: I (from its P and gammaDot) and the floored
+    // pressure. The others belong to a local mu(I) curve
+    HashTable<string> instead;
+    instead.set("mu", "its stress ratio is the field muEKT, always written");
+    instead.set
+    (
+        "alpha", "its volume fraction is the field nuEKT, always written"
+    );
+    instead.set
+    (
+        "L", "the correlation length of the local law; granularEKT's enters"
+        " through ell = max(1, L* d gammaDot/Theta^1/2)"
+    );
+    instead.set
+    (
+        "illPosed", "the well-posedness of a local mu(I) curve, which"
+        " granularEKT does not use"
+    );
+    instead.set("wellPosednessC", instead["illPosed"]);
+
+    DynamicList<word> refused;
+    OStringStream reasons;
+    for (label f = 0; f < granularRheology::nOutputFields; ++f)
+    {
+        const granularRheology::outputField of =
+            granularRheology::outputField(f);
+        if
+        (
+            rheology_.writes(of)
+         && of != granularRheology::fieldI
+         && of != granularRheology::fieldPressure
+        )
+        {
+            const word& n = granularRheology::outputFieldNames[of];
+            refused.append(n);
+            reasons << "    '" << n << "': " << instead[n].c_str() << nl;
+        }
+    }
+    if (refused.size())
+    {
+        const dictionary& coeffs =
+            viscosityProperties.subDict(granularRheology::coeffsName);
+        FatalIOErrorInFunction(coeffs)
+            << "writeFields " << ektIO::words(refused).c_str()
+            << ": transportModel"
+            << " granularEKT does not compute them (they would be written"
+            << " from the local law at the start and never updated); legal"
+            << " writeFields for granularEKT: (I pressure)" << nl
+            << reasons.str().c_str()
+            << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::viscosityModels::granularEKT::updateFields
+(
+    const volScalarField& P,
+    const volScalarField& gammaDot
+)
+{
+    const bool wantI = fields_.set(granularRheology::fieldI);
+    const bool wantP = fields_.set(granularRheology::fieldPressure);
+    if (!wantI && !wantP)
+    {
+        return;
+    }
+    const scalar d = rheology_.d();
+    const scalar rhoP = rheology_.rho_p();
+    const scalar big = std::numeric_limits<scalar>::max();
+
+    // I = gammaDot d/P^1/2 (d/P^1/2 <= d (rho_p/pMin)^1/2 < 1e30, checked at
+    // read time), held at the largest double as in granularRheology::evaluate
+    auto eval = [&]
+    (
+        const UList<scalar>& Pl,
+        const UList<scalar>& gdl,
+        UList<scalar>* Il,
+        UList<scalar>* pl
+    )
+    {
+        forAll(Pl, i)
+        {
+            if (Il)
+            {
+                const scalar g =
+                    (std::isfinite(gdl[i]) && gdl[i] > 0) ? gdl[i] : 0;
+                const scalar c = d/std::sqrt(Pl[i]);
+                (*Il)[i] = (c <= 1 || g <= big/c) ? g*c : big;
+            }
+            if (pl)
+            {
+                (*pl)[i] = Pl[i]*rhoP;
+            }
+        }
+    };
+    volScalarField* IPtr =
+        wantI ? &fields_[granularRheology::fieldI] : nullptr;
+    volScalarField* pPtr =
+        wantP ? &fields_[granularRheology::fieldPressure] : nullptr;
+    eval
+    (
+        P.primitiveField(), gammaDot.primitiveField(),
+        IPtr ? &IPtr->primitiveFieldRef() : nullptr,
+        pPtr ? &pPtr->primitiveFieldRef() : nullptr
+    );
+    forAll(P.boundaryField(), patchi)
+    {
+        eval
+        (
+            P.boundaryField()[patchi], gammaDot.boundaryField()[patchi],
+            IPtr ? &IPtr->boundaryFieldRef()[patchi] : nullptr,
+            pPtr ? &pPtr->boundaryFieldRef()[patchi] : nullptr
+        );
+    }
 }
 
 
@@ -227,6 +658,20 @@ void Foam::viscosityModels::granularEKT::readEKTCoeffs
         ektIO::registeredKeywords("viscosityModel", "granularEKT")
     );
     ektIO::checkKeywords(coeffs, legal, "transportModel granularEKT");
+    checkWriteFields(viscosityProperties);
+
+    // Theta is read once, at the start (a re-read transportProperties
+    // cannot rename it)
+    const word TName(ThetaName(viscosityProperties));
+    if (TName != Theta_.name())
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Entry 'Theta' = " << TName << " changed during the run: the"
+            << " granular temperature field " << Theta_.name() << " is read"
+            << " once, at the start; legal Theta here is " << Theta_.name()
+            << nl << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
 
     const scalar ThetaMin = ektIO::getScalarOrDefault
     (
@@ -255,8 +700,14 @@ void Foam::viscosityModels::granularEKT::readEKTCoeffs
     ThetaMin_ = ThetaMin;
     nuEffMax_ = nuEffMax;
     nThetaIter_ = label(nIter);
-    conduction_ = getSwitch(coeffs, "conduction", true);
-    ddtTheta_ = getSwitch(coeffs, "ddtTheta", true);
+    conduction_ = ektIO::getSwitch
+    (
+        coeffs, "conduction", true, "the conduction term of the Theta equation"
+    );
+    ddtTheta_ = ektIO::getSwitch
+    (
+        coeffs, "ddtTheta", true, "the transient and convection terms"
+    );
     closures_.reset(new ektNonLocal(*theory));
 
     const ektNonLocal& c = *closures_;
@@ -375,7 +826,7 @@ void Foam::viscosityModels::granularEKT::checkThetaSolvers() const
 
 
 Foam::tmp<Foam::volScalarField>
-Foam::viscosityModels::granularEKT::reducedPressure() const
+Foam::viscosityModels::granularEKT::reducedPressure(const bool count) const
 {
     bool kinematic = false;
     const volScalarField* pPtr = lookupPressure(kinematic);
@@ -394,15 +845,50 @@ Foam::viscosityModels::granularEKT::reducedPressure() const
             dimensionedScalar("pMin", sqr(dimVelocity), pMin/rhoP)
         )
     );
+    // The granular region is every cell (single-phase); at write times the
+    // cells at pMin are counted for the report, as granularMuI does
+    nGranular_ = U_.mesh().nCells();
+    nPFloor_ = pPtr ? 0 : nGranular_;
     if (pPtr)
     {
         volScalarField& P = tP.ref();
         const scalar fac = kinematic ? rho : 1;
-        P.primitiveFieldRef() = max(fac*pPtr->primitiveField(), pMin)/rhoP;
+        // rho p held at the largest double (no overflow: SIGFPE), as in
+        // granularRheology::evaluate
+        const scalar big = std::numeric_limits<scalar>::max();
+        const scalar pSafe = (fac > 1) ? big/fac : big;
+        auto floored = [&]
+        (
+            const UList<scalar>& pl,
+            UList<scalar>& Pl,
+            label* nFloorPtr
+        )
+        {
+            label nFloor = 0;
+            forAll(pl, i)
+            {
+                const scalar pi = (pl[i] < pSafe) ? fac*pl[i] : big;
+                const bool atMin = !(pi > pMin);
+                Pl[i] = (atMin ? pMin : pi)/rhoP;
+                nFloor += atMin ? 1 : 0;
+            }
+            if (nFloorPtr)
+            {
+                *nFloorPtr = nFloor;
+            }
+        };
+        floored
+        (
+            pPtr->primitiveField(), P.primitiveFieldRef(),
+            count ? &nPFloor_ : nullptr
+        );
         forAll(P.boundaryField(), patchi)
         {
-            P.boundaryFieldRef()[patchi] =
-                max(fac*pPtr->boundaryField()[patchi], pMin)/rhoP;
+            floored
+            (
+                pPtr->boundaryField()[patchi], P.boundaryFieldRef()[patchi],
+                nullptr
+            );
         }
     }
     return tP;
@@ -642,7 +1128,7 @@ Foam::viscosityModels::granularEKT::granularEKT
     const surfaceScalarField& phi
 )
 :
-    granularMuI(name, viscosityProperties, U, phi),
+    granularMuI(name, checkMuICoeffs(viscosityProperties), U, phi),
     ThetaMin_(1e-10),
     nuEffMax_(1e4),
     nThetaIter_(1),
@@ -709,12 +1195,16 @@ Foam::viscosityModels::granularEKT::granularEKT
             << sqr(dimVelocity) << " (m2/s2)" << nl
             << exit(FatalError);
     }
+    // The field as read (initial or restart time): once, before any use
+    checkTheta();
     readEKTCoeffs(viscosityProperties);
+    checkWallPairs();
 
     tmp<volScalarField> tP(reducedPressure());
     tmp<volScalarField> tgd(strainRate());
     updateState(tP(), tgd());
     updateNu(tP());
+    updateFields(tP(), tgd());
 }
 
 
@@ -722,7 +1212,9 @@ Foam::viscosityModels::granularEKT::granularEKT
 
 void Foam::viscosityModels::granularEKT::correct()
 {
-    tmp<volScalarField> tP(reducedPressure());
+    const Time& runTime = U_.time();
+    const bool writing = runTime.writeTime();
+    tmp<volScalarField> tP(reducedPressure(writing));
     tmp<volScalarField> tgd(strainRate());
 
     for (label k = 0; k < nThetaIter_; ++k)
@@ -735,17 +1227,23 @@ void Foam::viscosityModels::granularEKT::correct()
     // solves); in the cells only at write time, since the next step
     // recomputes them from its own P and gammaDot before using them. Half
     // the volume-fraction inversions of a step, the same results bit for bit
-    const Time& runTime = U_.time();
-    updateState(tP(), tgd(), runTime.writeTime());
+    updateState(tP(), tgd(), writing);
     updateNu(tP());
-    if (runTime.writeTime() && runTime.timeIndex() != reportedTimeIndex_)
+    if (writing)
+    {
+        updateFields(tP(), tgd());
+    }
+    if (writing && runTime.timeIndex() != reportedTimeIndex_)
     {
         reportedTimeIndex_ = runTime.timeIndex();
         const label nCells = returnReduce(U_.mesh().nCells(), sumOp<label>());
         const label nCap = returnReduce(nCap_, sumOp<label>());
         const label nFloor = returnReduce(nFloor_, sumOp<label>());
+        const label nPFloor = returnReduce(nPFloor_, sumOp<label>());
         Info<< "granularEKT " << name_ << ": " << nCells << " cells, "
-            << nFloor << " at ThetaMin, " << nCap << " at nuEffMax" << endl;
+            << nFloor << " at ThetaMin, " << nCap << " at nuEffMax, "
+            << nPFloor << " at pMin (p <= pMin)" << endl;
+        warnFlooredPressure();
     }
 }
 
@@ -755,7 +1253,7 @@ bool Foam::viscosityModels::granularEKT::read
     const dictionary& viscosityProperties
 )
 {
-    granularMuI::read(viscosityProperties);
+    granularMuI::read(checkMuICoeffs(viscosityProperties));
     readEKTCoeffs(viscosityProperties);
     return true;
 }

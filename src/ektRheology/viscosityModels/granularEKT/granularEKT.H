@@ -85,6 +85,27 @@ Description
     write times.  No NaN can leave the model: every division is by a
     floored quantity.
 
+    What is checked when the model is read (the start or restart time,
+    and a re-read transportProperties; nothing per step):
+    - granularMuICoeffs holds only what granularEKT applies: d, rho_p, rho,
+      law (EKTdirect or EKTtable: their theory, not a table), e_n, mu_p,
+      pressure, pMin, regularisation none, lowIRegularisation none,
+      writeFields (I pressure).  A keyword granularMuI would read and
+      granularEKT not apply (nuMax, tolerance, interface, ...), another
+      regularisation or law, writeFields mu/alpha/L/illPosed (muEKT and
+      nuEKT are the model's) is a FatalIOError with the reason and the
+      legal set; a misspelling gets the "did you mean" of ektIO;
+    - the Theta field is one of its own (not the pressure, not U, p, nu,
+      nuEKT, ...), and its cells and boundary faces (a fixedValue wall
+      included) are finite with 0 <= Theta < c^2 (checkFieldValues of
+      granularMuI: field, numbers of cells and faces, values, legal range;
+      the same with FOAM_SIGFPE on and off);
+    - a wall with JohnsonJacksonEKTSlip on U and JohnsonJacksonEKTTheta on
+      Theta has one specularity and one nu_max.
+    At write times the report line counts the cells at ThetaMin, at
+    nuEffMax and at pMin (p <= pMin), with granularMuI's warning when more
+    than half of the cells are at pMin.
+
     Coupling: the solver's momentum equation uses the nu_eff of the last
     correct() (lagged, as with every viscosityModel).  correct() runs
     nThetaIter passes of (closures from the current Theta, one Theta
@@ -115,6 +136,7 @@ Usage
             d 1e-3; rho_p 2500; rho 1500;
             law EKTdirect; e_n 0.7; mu_p 0.5;
             regularisation none;    // granularEKT forms nu_eff itself
+            // pressure p; pMin 1e-3; writeFields (I pressure);
         }
         granularEKTCoeffs
         {
@@ -122,7 +144,7 @@ Usage
             ThetaMin    1e-10;  // floor [m2/s2] (default 1e-10)
             nuEffMax    1e4;    // viscosity cap [m2/s] (default 1e4)
             nThetaIter  1;      // Theta passes per correct() (default 1)
-            conduction  on;     // off: local balance only (default on)
+            conduction  on;     // on | off: local balance only (default on)
             ddtTheta    on;     // off: no transient/convection term
         }
     \endverbatim
@@ -187,12 +209,49 @@ class granularEKT
 
     // Private Member Functions
 
-        //- The IOobject of Theta, FatalError saying what to write if the
-        //- file is missing
-        static IOobject ThetaIO
+        //- The model's dictionary, after the checks that come before
+        //- granularMuI reads it (in the base's initialiser, so that
+        //- granularEKT's refusals come first): single-phase only, law
+        //- EKTdirect or EKTtable, regularisation none, lowIRegularisation
+        //- none, and every keyword of granularMuICoeffs one that granularEKT
+        //- applies (a keyword granularMuI would read and granularEKT not
+        //- apply is refused with the reason and the legal set)
+        static const dictionary& checkMuICoeffs
+        (
+            const dictionary& viscosityProperties
+        );
+
+        //- The name of the Theta field (entry Theta of granularEKTCoeffs)
+        static word ThetaName(const dictionary& viscosityProperties);
+
+        //- The IOobject of Theta: FatalError saying what to write if the
+        //- file is missing, and when its name is that of the pressure or of
+        //- a field that exists already (U, p, nu, ...) or the model's own
+        IOobject ThetaIO
         (
             const dictionary& viscosityProperties,
             const volVectorField& U
+        ) const;
+
+        //- FatalError when Theta holds a NaN, an Inf, a negative value or
+        //- one of c^2 or more, in a cell or on a boundary face: once, when
+        //- Theta is read (start or restart time), not per step
+        void checkTheta() const;
+
+        //- FatalError when a wall has JohnsonJacksonEKTSlip on U and
+        //- JohnsonJacksonEKTTheta on Theta with different specularity or
+        //- nu_max (one wall, one Johnson-Jackson condition)
+        void checkWallPairs() const;
+
+        //- FatalIOError for writeFields entries granularEKT does not compute
+        void checkWriteFields(const dictionary& viscosityProperties) const;
+
+        //- The optional fields I and pGranular from P and gammaDot (write
+        //- times only)
+        void updateFields
+        (
+            const volScalarField& P,
+            const volScalarField& gammaDot
         );
 
         //- Read the granularEKTCoeffs (and the closures of the law)
@@ -203,8 +262,9 @@ class granularEKT
         //- the Theta matrix (symmetric with ddtTheta off)
         void checkThetaSolvers() const;
 
-        //- P = p_Pa/rho_p [m2/s2], with boundary values
-        tmp<volScalarField> reducedPressure() const;
+        //- P = p_Pa/rho_p [m2/s2], with boundary values; with count the
+        //- cells at pMin into nPFloor_ (write times)
+        tmp<volScalarField> reducedPressure(const bool count = false) const;
 
         //- nuEKT, muEKT, ell from P, gammaDot and Theta: on the boundary,
         //- and in the cells too unless cells = false
@@ -233,6 +293,13 @@ public:
 
     //- Name of the coefficients sub-dictionary
     static const word coeffsName;
+
+    //- The laws granularEKT takes its closures from (their theory)
+    static const wordList lawNames;
+
+    //- Largest legal Theta [m2/s2]: c^2, a fluctuation speed Theta^1/2
+    //- below the speed of light (the arithmetic holds to ~1e150)
+    static const scalar ThetaLimit;
 
 
     // Constructors

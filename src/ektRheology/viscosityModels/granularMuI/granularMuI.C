@@ -36,6 +36,8 @@ License
 #include "OStringStream.H"
 #include "fvcSurfaceIntegrate.H"
 
+#include <limits>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -234,6 +236,139 @@ void Foam::viscosityModels::granularMuI::checkFinite
         << " diverged: reduce deltaT / maxCo or check the boundary"
         << " conditions" << nl
         << exit(FatalError);
+}
+
+
+void Foam::viscosityModels::granularMuI::checkFieldValues
+(
+    const volScalarField& f,
+    const ektIO::range& r,
+    const string& unit,
+    const string& reason
+) const
+{
+    const polyBoundaryMesh& pbm = U_.mesh().boundaryMesh();
+    // The patches every processor has (processor patches come after them)
+    const label nPatches = pbm.nNonProcessor();
+
+    // Counts: [0] cells not finite, [1] cells out of range, then per patch
+    // the faces not finite or out of range; extremes of the finite values
+    // out of range
+    labelList counts(2 + nPatches, Zero);
+    scalar lo = std::numeric_limits<scalar>::max();
+    scalar hi = -std::numeric_limits<scalar>::max();
+    auto scan = [&](const UList<scalar>& values, label& nNonFinite, label& nOut)
+    {
+        for (const scalar v : values)
+        {
+            if (!std::isfinite(v))
+            {
+                ++nNonFinite;
+            }
+            else if (!r.contains(v))
+            {
+                ++nOut;
+                lo = min(lo, v);
+                hi = max(hi, v);
+            }
+        }
+    };
+    scan(f.primitiveField(), counts[0], counts[1]);
+    label nBoundaryNonFinite = 0;
+    for (label patchi = 0; patchi < nPatches; ++patchi)
+    {
+        if (!pbm[patchi].coupled())
+        {
+            label nn = 0, no = 0;
+            scan(f.boundaryField()[patchi], nn, no);
+            counts[2 + patchi] = nn + no;
+            nBoundaryNonFinite += nn;
+        }
+    }
+    Pstream::listCombineGather(counts, plusEqOp<label>());
+    Pstream::listCombineScatter(counts);
+    reduce(lo, minOp<scalar>());
+    reduce(hi, maxOp<scalar>());
+    reduce(nBoundaryNonFinite, sumOp<label>());
+
+    label nFaces = 0;
+    OStringStream patches;
+    for (label patchi = 0; patchi < nPatches; ++patchi)
+    {
+        if (counts[2 + patchi])
+        {
+            patches<< (nFaces ? ", " : "") << pbm[patchi].name() << " "
+                << counts[2 + patchi];
+            nFaces += counts[2 + patchi];
+        }
+    }
+    if (counts[0] + counts[1] + nFaces == 0)
+    {
+        return;
+    }
+
+    const label nCells = returnReduce(U_.mesh().nCells(), sumOp<label>());
+    const label nFacesOut = nFaces - nBoundaryNonFinite;
+    OStringStream what;
+    auto part = [&](const label nc, const label nb)
+    {
+        what<< nc << " of " << nCells << " cells";
+        if (nb)
+        {
+            what<< " and " << nb << " boundary faces";
+        }
+    };
+    if (counts[0] + nBoundaryNonFinite)
+    {
+        part(counts[0], nBoundaryNonFinite);
+        what<< " NaN or Inf";
+    }
+    if (counts[1] + nFacesOut)
+    {
+        what<< (counts[0] + nBoundaryNonFinite ? "; " : "");
+        part(counts[1], nFacesOut);
+        what<< " out of range, values " << ektIO::num(lo).c_str();
+        if (hi > lo)
+        {
+            what<< " ... " << ektIO::num(hi).c_str();
+        }
+        what<< " " << unit.c_str();
+    }
+    if (nFaces)
+    {
+        what<< " (boundary faces by patch: " << patches.str().c_str() << ")";
+    }
+
+    FatalErrorInFunction
+        << type() << " " << name_ << ": field '" << f.name() << "' at time "
+        << U_.time().timeName() << " (time index " << U_.time().timeIndex()
+        << "): " << what.str().c_str() << "; legal "
+        << r.str(f.name()).c_str() << " " << unit.c_str() << " ("
+        << reason.c_str() << ")." << nl
+        << "    Fix " << U_.time().timeName() << "/" << f.name()
+        << " (the initial field, or the time the run restarts from): its"
+        << " internalField and the values of its boundary conditions" << nl
+        << exit(FatalError);
+}
+
+
+void Foam::viscosityModels::granularMuI::warnFlooredPressure() const
+{
+    const label nGranular = returnReduce(nGranular_, sumOp<label>());
+    const label nPFloor = returnReduce(nPFloor_, sumOp<label>());
+    if (nGranular > 0 && 2*nPFloor > nGranular)
+    {
+        WarningInFunction
+            << type() << " " << name_ << ": the pressure '"
+            << rheology_.pressureName() << "' is at or below pMin = "
+            << rheology_.pMin() << " Pa in " << nPFloor << " of "
+            << nGranular << " cells of the granular region at time "
+            << U_.time().timeName() << ": mu(I) sees no confining"
+            << " pressure there (I, and the stress, are those of pMin)."
+            << " Check the pressure field, its reference level"
+            << " (pRefValue) and 'pressure'/'pMin' in "
+            << granularRheology::coeffsName << endl;
+    }
 }
 
 
@@ -497,20 +632,7 @@ void Foam::viscosityModels::granularMuI::report()
     const scalar coNu = maxViscousCourant();
     Info<< "), viscous Courant number " << coNu << endl;
     checkMomentumPredictor(coNu);
-
-    if (nGranular > 0 && 2*nPFloor > nGranular)
-    {
-        WarningInFunction
-            << "granularMuI " << name_ << ": the pressure '"
-            << rheology_.pressureName() << "' is at or below pMin = "
-            << rheology_.pMin() << " Pa in " << nPFloor << " of "
-            << nGranular << " cells of the granular region at time "
-            << U_.time().timeName() << ": mu(I) sees no confining"
-            << " pressure there (I, and the stress, are those of pMin)."
-            << " Check the pressure field, its reference level"
-            << " (pRefValue) and 'pressure'/'pMin' in "
-            << granularRheology::coeffsName << endl;
-    }
+    warnFlooredPressure();
 }
 
 

@@ -160,7 +160,7 @@ Usage
         d | grain diameter [m] | > 0 | required
         rho_p | grain material density [kg/m3] | > 0 | required
         rho | bulk density [kg/m3] | > 0 | the enclosing dictionary's rho (interFoam phase), else required; both given and different: error
-        law | the mu(I) curve | EKTdirect, EKTtable, JopForterrePouliquen, tableFile | required
+        law | the mu(I) curve (granularEKT: EKTdirect or EKTtable, whose theory gives its closures) | EKTdirect, EKTtable, JopForterrePouliquen, tableFile | required
         file | tableFile: the table file written by ektfoam table (case-relative, <constant> expanded) | an existing table of format revision 1 | required for tableFile
         e_n | EKT* and tableFile of an EKT table: normal restitution [-] (must equal the table's) | 0 < e_n <= 1 | required for EKT*
         mu_p | EKT* and tableFile of an EKT table: interparticle friction [-] (must equal the table's) | >= 0 | required for EKT*
@@ -171,10 +171,10 @@ Usage
         mu_s | JopForterrePouliquen: static friction [-] | > 0 | required for it
         mu_2 | JopForterrePouliquen: limiting friction [-] | > mu_s | required for it
         I_0 | JopForterrePouliquen: inertial number scale [-] | > 0 | required for it
-        mu_inf | JopForterrePouliquen: high-I term of Barker & Gray (2017), mu = (mu_s I_0 + mu_2 I + mu_inf I^2)/(I_0 + I) [-] | >= 0 | 0
+        mu_inf | JopForterrePouliquen: high-I term of Barker & Gray (2017), mu = (mu_s I_0 + mu_2 I + mu_inf I^2)/(I_0 + I) [-] | 0 <= mu_inf <= 1 (mu -> mu_inf I at large I: finite up to the largest I) | 0
         pressure | name of the pressure field | a volScalarField in Pa or m2/s2 | p
         pMin | pressure floor [Pa] | > 0 | 1e-3
-        regularisation | gammaDot -> 0 | Papanastasiou, additive, cap, none | required
+        regularisation | gammaDot -> 0 (granularEKT: none, it caps nu_eff at nuEffMax; the keywords of the others are refused) | Papanastasiou, additive, cap, none | required
         nuMax | cap: viscosity cap [m2/s] | > nuMin | required for cap
         nuMin | cap: viscosity floor [m2/s] | > 0 | required for cap
         delta | additive: strain-rate scale [1/s] | > 0 | required for additive
@@ -185,8 +185,8 @@ Usage
         interface | interFoam: the granular viscosity in cells the interface cuts: mixture keeps interFoam's alpha-weighted mixture (air viscosity mixed in), alphaWeighted divides the granular stress by max(alpha, alphaSmall) so that the mixture carries the full granular stress (OpenFOAM-muI's form) | mixture, alphaWeighted | alphaWeighted in an interFoam phase (transportProperties lists phases), else mixture
         alphaSmall | alphaWeighted: smallest alpha divided by [-] | 0 < alphaSmall <= 1 | 0.01
         alphaField | alphaWeighted: the granular phase fraction field | a volScalarField | alpha.<phase> (the enclosing dictionary's name)
-        writeFields | optional output fields | list of I mu alpha L pressure illPosed wellPosednessC | ()
-        Theta | granularEKT (in granularEKTCoeffs): granular temperature field [m2/s2], read from 0/<Theta> | a volScalarField [0 2 -2 0 0 0 0] | Theta
+        writeFields | optional output fields (granularEKT: I and pressure; its stress ratio and volume fraction are muEKT and nuEKT, always written) | list of I mu alpha L pressure illPosed wellPosednessC | ()
+        Theta | granularEKT (in granularEKTCoeffs): granular temperature field [m2/s2], read from 0/<Theta> | a volScalarField [0 2 -2 0 0 0 0] of its own (not the pressure's), values 0 <= Theta < c^2 = 8.987551787e16 in every cell and boundary face (checked when read) | Theta
         ThetaMin | granularEKT (in granularEKTCoeffs): floor of Theta [m2/s2] | > 0 | 1e-10
         nuEffMax | granularEKT (in granularEKTCoeffs): cap of nu_eff [m2/s] | > 0 | 1e4
         nThetaIter | granularEKT (in granularEKTCoeffs): Theta solves per correct() | integer 1 ... 100 | 1
@@ -229,6 +229,7 @@ SourceFiles
 
 #include "viscosityModel.H"
 #include "granularRheology.H"
+#include "ektDictionaryIO.H"
 #include "volFields.H"
 #include "PtrList.H"
 
@@ -301,6 +302,28 @@ protected:
         //- checked before any comparison, so the same with FOAM_SIGFPE on
         //- (where the first comparison would raise SIGFPE) and off
         void checkFinite(const volScalarField* pPtr) const;
+
+        //- FatalError naming the field, the time, the numbers of cells and
+        //- boundary faces (with their patches) and the extreme values when
+        //- a field the model reads holds a NaN, an Inf or a value outside
+        //- the legal range r (unit and reason for the message).  The check
+        //- of a field read from a file (granularEKT's Theta), run once when
+        //- it is read (the start or restart time), never per step; it tests
+        //- std::isfinite before any comparison (the same with FOAM_SIGFPE
+        //- on and off).  Coupled patches are left out (their values are
+        //- cells, checked where they are cells)
+        void checkFieldValues
+        (
+            const volScalarField& f,
+            const ektIO::range& r,
+            const string& unit,
+            const string& reason
+        ) const;
+
+        //- Warning at write time when more than half of the granular
+        //- region is at pMin (nPFloor_, nGranular_: the counts of the last
+        //- evaluation)
+        void warnFlooredPressure() const;
 
         //- Largest viscous Courant number nu dt sum_f(|S_f| delta_f)/V of
         //- the granular region (the viscous diagonal of the momentum

@@ -46,9 +46,12 @@ from typing import Any
 
 import numpy as np
 
+from . import checks
 from .cases import read as caseread
+from .checks import Range
 from .non_local.trade import TOLERANCES
 from .outputs import staged_file
+from .tables.build import TOLERANCE_RANGE
 
 #: the model's default pressure floor [Pa] (granularMuI.H)
 P_MIN_DEFAULT = 1e-3
@@ -360,6 +363,23 @@ def nonlocal_need(
     return out
 
 
+#: Legal ``--accuracy``: the recommended EKTtable ``tolerance`` is the accuracy itself, so it cannot
+#: be tighter than the model's smallest (TOLERANCE_RANGE, the C++ reader's); above the model's
+#: largest the table is built at that largest, and 0.5 is no accuracy at all.
+ACCURACY_RANGE = Range(TOLERANCE_RANGE.lo, 0.5, hi_open=True)
+
+
+def check_accuracy(accuracy: object) -> float:
+    """``--accuracy`` within :data:`ACCURACY_RANGE`, else one line naming the model's table tolerance range."""
+    value = checks.real("--accuracy", accuracy, what="max relative error of mu")
+    if not ACCURACY_RANGE.contains(value):
+        raise checks.InputError(
+            f"--accuracy = {accuracy!r} is outside the legal range {ACCURACY_RANGE.interval()}: the recommended "
+            f"EKTtable tolerance is the accuracy, and the model takes {TOLERANCE_RANGE.text('tolerance')}"
+        )
+    return value
+
+
 def advise(
     case: str | Path, accuracy: float = 1e-3, time: str | None = None, nonlocal_tolerance: float = NONLOCAL_TOLERANCE
 ) -> Advice:
@@ -369,8 +389,7 @@ def advise(
     case = Path(case)
     if not case.is_dir():
         raise FileNotFoundError(f"{case}: no such case folder")
-    if not (0 < accuracy < 0.5):
-        raise ValueError(f"--accuracy = {accuracy}: must be in (0, 0.5)")
+    check_accuracy(accuracy)
     if not any(math.isclose(nonlocal_tolerance, t, rel_tol=1e-9) for t in TOLERANCES):
         legal = ", ".join(f"{t:g}" for t in TOLERANCES)
         raise ValueError(f"--nonlocal-tolerance = {nonlocal_tolerance!r}: must be one of {legal}")
@@ -418,11 +437,12 @@ def advise(
     I_lo, I_hi = max(lo / 2, 1e-12), hi * 2
     jop = _jop_fit(m, I_lo, I_hi)
     jop_ok = jop["max_rel_error"] <= accuracy
-    table = build_ekt_table(m, max(accuracy, 1e-13), I_lo, I_hi)
+    table_tol = min(accuracy, TOLERANCE_RANGE.hi)  # a looser accuracy is met by the model's loosest table
+    table = build_ekt_table(m, table_tol, I_lo, I_hi)
     tab = {
         "I_min": I_lo,
         "I_max": I_hi,
-        "tolerance": accuracy,
+        "tolerance": table_tol,
         "nodes": table.n_nodes,
         "kB": table.nbytes / 1024,
         "certified_mu": table.header["certifiedError"]["mu"],
@@ -434,10 +454,15 @@ def advise(
             f"over I in [{I_lo:.3g}, {I_hi:.3g}])"
         )
     else:
+        clamped = (
+            f"; the model's largest tolerance ({TOLERANCE_RANGE.text('tolerance')}), meeting --accuracy {accuracy:g}"
+            if table_tol < accuracy
+            else ""
+        )
         rec = (
-            f"law EKTtable; tolerance {accuracy:g}; I_min {I_lo:.3g}; I_max {I_hi:.3g}; "
+            f"law EKTtable; tolerance {table_tol:g}; I_min {I_lo:.3g}; I_max {I_hi:.3g}; "
             f"({table.n_nodes} nodes, {table.nbytes / 1024:.1f} kB; the JFP fit misses it: "
-            f"{jop['max_rel_error']:.2e})"
+            f"{jop['max_rel_error']:.2e}{clamped})"
         )
 
     # regularisation: how many granular cells each setting changes

@@ -14,7 +14,8 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 import numpy.typing as npt
 
-from .theory import FloatOrArray, _as_float_array, _real_scalar, _scalar_out
+from . import checks
+from .theory import FloatOrArray, _as_float_array, _scalar_out
 
 if TYPE_CHECKING:  # pragma: no cover
     from .model import EKT
@@ -23,10 +24,7 @@ __all__ = ["JopForterrePouliquen", "JopFit", "DegenerateFitWarning", "fit_jop", 
 
 
 def _positive_finite(name: str, value: object) -> float:
-    v = _real_scalar(name, value)
-    if not (math.isfinite(v) and v > 0.0):
-        raise ValueError(f"{name} = {v!r} is outside the legal range (0, inf) (finite, > 0)")
-    return v
+    return checks.positive(name, value, what="finite, > 0")
 
 
 def check_I_range(I_min: object, I_max: object) -> tuple[float, float]:
@@ -213,10 +211,10 @@ def fit_jop(curve: EKT, I_min: float, I_max: float, *, n_fit: int = 400, n_check
     """
     from scipy.optimize import least_squares
 
+    checks.provides("curve", curve, ("mu",), "a mu(I) curve, e.g. ektfoam.EKT(e_n, mu_p)")
     lo, hi = check_I_range(I_min, I_max)
-    for name, v, least in (("n_fit", n_fit, 10), ("n_check", n_check, 100)):
-        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < least:
-            raise ValueError(f"{name} = {v!r} must be an integer >= {least}")
+    n_fit = checks.integer("n_fit", n_fit, 10)
+    n_check = checks.integer("n_check", n_check, 100)
     I_fit = np.geomspace(lo, hi, int(n_fit))
     target = np.asarray(curve.mu(I_fit), dtype=float)
 

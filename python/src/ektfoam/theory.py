@@ -23,10 +23,10 @@ dominate there are neglected. Inputs outside ``[0, nu_s]`` raise ``ValueError``.
 
 from __future__ import annotations
 
-import numbers
-
 import numpy as np
 import numpy.typing as npt
+
+from . import checks
 
 __all__ = [
     "NU_RCP",
@@ -81,21 +81,8 @@ _SQRT_PI = float(np.sqrt(np.pi))
 
 # --------------------------------------------------------------------------- validation
 def _as_float_array(name: str, value: npt.ArrayLike) -> npt.NDArray[np.float64]:
-    """``value`` as a float64 array; booleans, strings, complex, objects and NaN are refused."""
-    if isinstance(value, (bool, np.bool_, str, bytes)):
-        raise ValueError(f"{name} must be a real number or an array of real numbers, got {value!r}")
-    try:
-        arr = np.asarray(value)
-    except Exception as exc:  # ragged lists and the like
-        raise ValueError(f"{name} must be a real number or an array of real numbers: {exc}") from None
-    if arr.dtype.kind not in "iuf":
-        raise ValueError(
-            f"{name} must be a real number or an array of real numbers, got dtype {arr.dtype} ({value!r:.60})"
-        )
-    arr = arr.astype(np.float64, copy=False)
-    if np.isnan(arr).any():
-        raise ValueError(f"{name} must not be NaN")
-    return arr
+    """``value`` as a float64 array; booleans, strings, None, complex, objects and NaN are refused."""
+    return checks.array(name, value)
 
 
 def _first_bad(arr: npt.NDArray[np.float64], bad: npt.NDArray[np.bool_]) -> float:
@@ -120,13 +107,8 @@ def _check_range(
 
 
 def _real_scalar(name: str, value: object) -> float:
-    """A finite-or-infinite real scalar (bool, str, None, NaN refused)."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{name} must be a real number, got {value!r} ({type(value).__name__})")
-    v = float(value)
-    if v != v:
-        raise ValueError(f"{name} must be a real number, got NaN")
-    return v
+    """A finite-or-infinite real scalar (bool, str, None, NaN refused): :func:`ektfoam.checks.real`."""
+    return checks.real(name, value)
 
 
 def check_material(e_n: object, mu_p: object) -> tuple[float, float, float]:

@@ -29,6 +29,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import numpy as np
 import numpy.typing as npt
 
+from . import checks
 from .laws import check_I_range
 from .theory import FloatOrArray, _as_float_array, _real_scalar, _scalar_out
 
@@ -99,6 +100,16 @@ def _wp_from(mu: npt.ArrayLike, dmu: npt.ArrayLike) -> WellPosedness:
     return WellPosedness(criterion(m, n), _scalar_out(np.asarray(n)))
 
 
+#: what a curve argument must be (quoted by the checks)
+_CURVE = "a mu(I) curve with mu(I) and dmu_dlnI(I), e.g. ektfoam.EKT(e_n, mu_p)"
+
+
+def _ekt(name: str, model: object) -> EKT:
+    from .model import EKT
+
+    return checks.kind(name, model, EKT, "an EKT model; legal: ektfoam.EKT(e_n, mu_p)")
+
+
 def well_posedness(curve: Any, I: npt.ArrayLike, *, side: str = "below") -> WellPosedness:
     """``(C, n)`` of a mu(I) curve at ``I``.
 
@@ -127,6 +138,7 @@ def well_posedness(curve: Any, I: npt.ArrayLike, *, side: str = "below") -> Well
     >>> float(well_posedness(m, 0.0).C) == m.mu_s**2   # n = 0 at I = 0
     True
     """
+    checks.provides("curve", curve, ("mu", "dmu_dlnI"), _CURVE)
     if hasattr(curve, "evaluate"):
         st = curve.evaluate(I, side=side)
         return _wp_from(st.mu, st.dmu_dlnI)
@@ -232,9 +244,9 @@ def ill_posed_ranges(
     >>> len(bands), bands[0][0], bands[1] == (m.I_freeze, m.I_dense)
     (2, 1e-12, True)
     """
+    checks.provides("curve", curve, ("mu", "dmu_dlnI") + (("I_dense",) if I_max is None else ()), _CURVE)
     lo, hi = check_I_range(I_min, curve.I_dense if I_max is None else I_max)
-    if isinstance(per_decade, bool) or not isinstance(per_decade, (int, np.integer)) or per_decade < 4:
-        raise ValueError(f"per_decade = {per_decade!r} must be an integer >= 4")
+    per_decade = checks.integer("per_decade", per_decade, 4)
     brk = getattr(curve, "I_freeze", None)
     pieces = []
     if brk is not None and lo < brk < hi:
@@ -314,7 +326,7 @@ class RegularisedEKT:
     DEFAULT_ALPHA = 1.9
 
     def __init__(self, model: EKT, I_join: float | None = None, *, alpha: float | None = None) -> None:
-        self.model = model
+        self.model = _ekt("model", model)
         bands = ill_posed_ranges(model, 1e-12, model.I_freeze)
         if not bands or bands[0][0] != 1e-12:  # pragma: no cover - C -> mu_s^2 > 0 as I -> 0
             raise RuntimeError(f"{model!r}: no low-I ill-posed band found (internal error)")
@@ -429,6 +441,7 @@ def regularisation(model: EKT, I_join: float | None = None, *, alpha: float | No
     >>> regularisation(m) is regularisation(m)
     True
     """
+    model = _ekt("model", model)
     if I_join is not None or alpha is not None:
         return RegularisedEKT(model, I_join, alpha=alpha)
     reg = _DEFAULTS.get(model)

@@ -60,7 +60,7 @@ BAD = [
       "--base", "rough"], "not a wall model"),
     (["nonlocal-incline", "--e-n", "0.7", "--mu-p", "0.5", "--theta", "26", "--h", "0.0002"], "no converged steady"),
     (["nonlocal-incline", "--e-n", "1.5", "--mu-p", "0.5", "--theta", "26", "--h", "0.01"], "e_n = 1.5"),
-    (["hstop", "--e-n", "0.7", "--mu-p", "0.5", "--theta", "95"], "--theta 95"),
+    (["hstop", "--e-n", "0.7", "--mu-p", "0.5", "--theta", "95"], "--theta = 95"),
     (["hstop", "--e-n", "0.7", "--mu-p", "0.5", "--theta", "25", "--base", "jj:specularity=0"], "specularity"),
 ]
 

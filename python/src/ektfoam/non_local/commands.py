@@ -13,8 +13,9 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import checks
 from ..outputs import staged_folder
-from .grains import Grains
+from .grains import G_RANGE, THETA_RANGE, TOL_RANGE, Grains
 from .hstop import hstop, theta_window
 from .layers import NoSteadyFlow, Profile, bagnold_profile, incline_continued
 from .walls import parse_wall
@@ -34,10 +35,17 @@ def _material_arguments(p: argparse.ArgumentParser) -> None:
         "'jj:specularity=S,restitution=E[,nu_max=N]' (Johnson-Jackson); "
         f"default {DEFAULT_BASE}",
     )
-    p.add_argument("--g", type=float, default=9.81, help="gravity [m/s2]")
+    p.add_argument(
+        "--g",
+        type=float,
+        default=9.81,
+        help=f"gravity [m/s2], legal {G_RANGE.text('g')} (the same rule in every non-local command; default 9.81)",
+    )
 
 
 def _grains(args: argparse.Namespace) -> Grains:
+    """The material, after the options every non-local command shares (one rule each, e.g. for --g)."""
+    checks.real("--g", args.g, G_RANGE, unit="m/s2", what="gravity")
     return Grains(args.e_n, args.mu_p, args.d, args.rho_p)
 
 
@@ -62,9 +70,15 @@ def add_incline_arguments(p: argparse.ArgumentParser) -> None:
         "--rho",
         type=float,
         default=None,
-        help="bulk density [kg/m3] for --density constant (default rho_p nu of the local state)",
+        help="bulk density [kg/m3] for --density constant, in (0, rho_p] (default rho_p nu of the local state); "
+        "refused with --density variable, which has no constant density",
     )
-    p.add_argument("--tol", type=float, default=1e-7, help="solve_bvp relative tolerance (default 1e-7)")
+    p.add_argument(
+        "--tol",
+        type=float,
+        default=1e-7,
+        help=f"solve_bvp relative tolerance, in {TOL_RANGE.interval()} (default 1e-7)",
+    )
     p.add_argument("--output", required=True, help="folder to write profile.json and profile.png into (created)")
 
 
@@ -123,6 +137,14 @@ def run_incline(args: argparse.Namespace) -> int:
     out = Path(args.output)
     _check_output(out)
     try:
+        checks.real("--theta", args.theta, THETA_RANGE, unit="deg", what="inclination")
+        checks.positive("--h", args.h, unit="m", what="layer depth")
+        checks.real("--tol", args.tol, TOL_RANGE, what="relative tolerance of the collocation solver")
+        if args.rho is not None and args.density != "constant":
+            raise ValueError(
+                f"--rho {args.rho:g} is used only with --density constant (the variable-density balance carries "
+                "the local bulk density rho_p nu); add --density constant or drop --rho"
+            )
         base = parse_wall(args.base)
         grains = _grains(args)
         prof = incline_continued(
@@ -155,7 +177,13 @@ def run_incline(args: argparse.Namespace) -> int:
 # --------------------------------------------------------------------------- hstop
 def add_hstop_arguments(p: argparse.ArgumentParser) -> None:
     _material_arguments(p)
-    p.add_argument("--theta", type=float, nargs="+", required=True, help="inclination(s) [deg], in (0, 90)")
+    p.add_argument(
+        "--theta",
+        type=float,
+        nargs="+",
+        required=True,
+        help="inclination(s) [deg], in (0, 90) (h_stop does not depend on gravity: --g is checked, not used)",
+    )
     p.add_argument(
         "--no-check", action="store_true", help="skip the nonlinear-solver bracket (closed-form bifurcation value only)"
     )
@@ -166,8 +194,7 @@ def run_hstop(args: argparse.Namespace) -> int:
         base = parse_wall(args.base)
         grains = _grains(args)
         for th in args.theta:
-            if not (math.isfinite(th) and 0.0 < th < 90.0):
-                raise ValueError(f"--theta {th!r} is outside the legal range (0, 90) [deg]")
+            checks.real("--theta", th, THETA_RANGE, unit="deg", what="inclination")
     except ValueError as exc:
         raise _command_error(str(exc)) from None
     lo, hi = theta_window(grains)

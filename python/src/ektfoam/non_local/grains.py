@@ -2,16 +2,28 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
 
-from .. import theory
+from .. import checks, theory
+from ..checks import Range
 from ..model import EKT
 
-__all__ = ["Grains"]
+__all__ = ["Grains", "as_grains", "THETA_RANGE", "G_RANGE", "TOL_RANGE"]
+
+#: Legal inclination [deg] of every incline function and command: a slope, not flat, not vertical.
+THETA_RANGE = Range(0.0, 90.0, lo_open=True, hi_open=True)
+#: Legal gravity [m/s2] of every non-local function and command (``incline``, ``flow_rule_point``,
+#: ``nonlocal-incline --g``, ``hstop --g``): > 0 (nothing drives a layer without it) and at most
+#: 1e6 m/s2, 1e5 Earth gravities, beyond any centrifuge used for granular flows; far above, the
+#: SI profile (fluxes ``rho_p (g d)^3/2``) overflows a double.
+G_RANGE = Range(0.0, 1e6, lo_open=True)
+#: Legal relative tolerance of the collocation solver (scipy's solve_bvp): it cannot reach below
+#: ~1e-13 in double precision (it raises anything below 2.2e-14 to that and warns), and above
+#: 1e-2 the reference is no reference.
+TOL_RANGE = Range(1e-13, 1e-2)
 
 
 @dataclass(frozen=True)
@@ -51,9 +63,8 @@ class Grains:
 
     def __post_init__(self) -> None:
         theory.check_material(self.e_n, self.mu_p)
-        for name, v, unit in (("d", self.d, "grain diameter [m]"), ("rho_p", self.rho_p, "grain density [kg/m3]")):
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and v > 0.0):
-                raise ValueError(f"{name} = {v!r} is outside the legal range (0, inf) ({unit})")
+        checks.positive("d", self.d, unit="m", what="grain diameter")
+        checks.positive("rho_p", self.rho_p, unit="kg/m3", what="grain density")
         object.__setattr__(self, "local", EKT(self.e_n, self.mu_p))
 
     # constants (cheap properties: the EKT object is built once)
@@ -124,3 +135,8 @@ class Grains:
         B = (self.mu_inf / mu) ** 2  # mu = mu_inf B^-1/2
         acoef = float(theory.correlation_coefficient(self.local.e))
         return (theory.NU_FREEZE * acoef + theory.NU_RCP * (B - 1.0)) / (acoef + B - 1.0)
+
+
+def as_grains(value: object, name: str = "grains") -> Grains:
+    """``value`` if it is a :class:`Grains`; else an InputError naming the argument (the non-local API's check)."""
+    return checks.kind(name, value, Grains, "a material; legal: Grains(e_n, mu_p[, d, rho_p])")

@@ -34,9 +34,11 @@ from dataclasses import dataclass
 from scipy.optimize import brentq
 from scipy.special import j0, j1
 
-from .grains import Grains
+from .. import checks
+from ..checks import Range
+from .grains import G_RANGE, THETA_RANGE, Grains, as_grains
 from .layers import NoSteadyFlow, Profile, incline, incline_continued
-from .walls import JohnsonJackson, Wall
+from .walls import JohnsonJackson, Wall, as_wall
 
 __all__ = ["HStop", "hstop_linear", "hstop", "theta_window", "theta_2", "flow_rule_point"]
 
@@ -56,13 +58,20 @@ class HStop:
     beta: float | None = None
 
 
+def _theta(theta_deg: object) -> float:
+    return checks.real("theta_deg", theta_deg, THETA_RANGE, unit="deg", what="inclination")
+
+
 def theta_window(grains: Grains) -> tuple[float, float]:
     """(atan mu_s, atan mu_inf) [deg]: the angles with a dense steady state."""
+    grains = as_grains(grains)
     return math.degrees(math.atan(grains.mu_s)), math.degrees(math.atan(grains.mu_inf))
 
 
 def theta_2(grains: Grains, base: Wall) -> float | None:
     """Angle [deg] where the base stops draining energy from a layer at nu_s (h_stop = 0), or None."""
+    grains = as_grains(grains)
+    base = as_wall(base)
     if not isinstance(base, JohnsonJackson):
         return None
     wall = base.with_nu_max(grains.nu_s)
@@ -71,6 +80,9 @@ def theta_2(grains: Grains, base: Wall) -> float | None:
 
 def hstop_linear(grains: Grains, theta_deg: float, base: Wall) -> HStop:
     """h_stop from the static-limit bifurcation (closed form with Bessel functions; see the module)."""
+    grains = as_grains(grains)
+    theta_deg = _theta(theta_deg)
+    base = as_wall(base)
     mu = math.tan(math.radians(theta_deg))
     _lo, _hi = theta_window(grains)
     if mu <= grains.mu_s:
@@ -97,15 +109,19 @@ def hstop(grains: Grains, theta_deg: float, base: Wall, *, check: bool = True, e
     only steady state is the static layer). Raises :class:`NoSteadyFlow` if the solver finds no
     flow at ``(1 + eps) h_stop`` (a failed check is an error, not a silent value).
     """
+    eps = checks.real("eps", eps, Range(0.0, 1.0, lo_open=True), what="relative depth above h_stop of the check")
     out = hstop_linear(grains, theta_deg, base)
     if not check or out.status != "finite":
         return out
     h_yes = (1.0 + eps) * out.h_stop
-    prof = _flowing(grains, theta_deg, h_yes, base)
-    if prof is None:
+    try:
+        incline_continued(grains, theta_deg, h_yes, base)
+    except NoSteadyFlow as exc:
         raise NoSteadyFlow(
-            f"theta = {theta_deg:g} deg: no flowing solution at (1 + {eps:g}) h_stop = {h_yes / grains.d:.4g} d"
-        )
+            f"theta = {theta_deg:g} deg: h_stop = {out.h_stop_d:.4g} d not confirmed, no flowing solution at "
+            f"(1 + {eps:g}) h_stop = {h_yes / grains.d:.4g} d: {exc}",
+            exc.reason,
+        ) from None
     return HStop(
         out.theta_deg, out.h_stop, out.h_stop_d, out.status, (out.h_stop_d, h_yes / grains.d), out.kappa, out.beta
     )
@@ -123,6 +139,11 @@ def flow_rule_point(
     grains: Grains, theta_deg: float, h: float, base: Wall, g: float = 9.81, guess: Profile | None = None
 ) -> tuple[float, Profile]:
     """Froude number ``u_mean / sqrt(g h cos theta)`` of the steady layer (and the profile)."""
+    grains = as_grains(grains)
+    theta_deg = _theta(theta_deg)
+    h = checks.positive("h", h, unit="m", what="layer depth")
+    g = checks.real("g", g, G_RANGE, unit="m/s2", what="gravity")
+    base = as_wall(base)
     prof = (
         incline(grains, theta_deg, h, base, g=g, guess=guess)
         if guess is not None

@@ -43,9 +43,11 @@ import numpy as np
 import numpy.typing as npt
 from scipy.integrate import solve_bvp
 
-from .. import theory
-from .grains import Grains
-from .walls import JohnsonJackson, Wall
+from .. import checks, theory
+from ..checks import Range
+from ..errors import InputError
+from .grains import G_RANGE, THETA_RANGE, TOL_RANGE, Grains, as_grains
+from .walls import JohnsonJackson, Wall, as_wall
 
 __all__ = ["Profile", "NoSteadyFlow", "incline", "incline_continued", "couette", "bagnold_profile"]
 
@@ -58,8 +60,22 @@ DEFAULT_TOL = 1e-7
 _STATIC_SPEED = 1e-7
 
 
+#: a depth within this fraction above h_stop is "at h_stop" for the failure messages (hstop's eps)
+_NEAR_HSTOP = 0.05
+
+
 class NoSteadyFlow(RuntimeError):
-    """No steady flowing solution was found (the layer stops, accelerates, or the solver failed)."""
+    """No steady flowing solution was found (the layer stops, accelerates, or the solver failed).
+
+    ``reason`` says which, in one word, when it is known: ``'window'`` (the angle is outside
+    (atan mu_s, atan mu_inf)), ``'below_hstop'``, ``'at_hstop'``, ``'feeding_base'``, or the
+    solver's outcome without a known physical cause: ``'node_budget'``, ``'singular'``,
+    ``'boundary'``, ``'unphysical'``, ``'static'``. The message says it in words, with the values.
+    """
+
+    def __init__(self, message: str, reason: str = "") -> None:
+        super().__init__(message)
+        self.reason = reason
 
 
 @dataclass
@@ -167,6 +183,73 @@ def _output_grid(x_sol: Array, length: float, n: int = 2001) -> Array:
     return x
 
 
+def _solver_words(status: int, message: str, tol: float, max_nodes: int) -> tuple[str, str]:
+    """(reason, text) for a failed solve_bvp, in the user's terms (its status codes: 1 nodes, 2 singular, 3 bc)."""
+    if status == 1:
+        return "node_budget", (
+            f"the solver needed more than max_nodes = {max_nodes} mesh nodes to meet tol = {tol:g} "
+            "(beyond its node budget: loosen tol or raise max_nodes; the deeper the layer, the more nodes a tol costs)"
+        )
+    if status == 2:
+        return "singular", (
+            "the collocation system became singular (solve_bvp: singular Jacobian): no steady solution near the "
+            "starting guess"
+        )
+    if status == 3:
+        return "boundary", f"the solver could not meet the boundary conditions to tol = {tol:g}"
+    return "solver", f"the solver failed ({message})"
+
+
+def _check_budget(max_nodes: int, start: int) -> None:
+    """The node budget holds at least the starting mesh."""
+    if max_nodes < start:
+        raise InputError(
+            f"max_nodes = {max_nodes} is smaller than the starting mesh ({start} nodes); legal: max_nodes >= {start}"
+        )
+
+
+def _why_no_flow(grains: Grains, theta_deg: float, hd: float, base: Wall) -> tuple[str, str] | None:
+    """(reason, text) when the physics says why a layer of hd grains has no steady flow, else None.
+
+    Below h_stop (the static-limit bifurcation of :func:`ektfoam.non_local.hstop_linear`) the
+    only steady state is the static layer; a base that feeds fluctuation energy (B_w > 0 at nu_s)
+    injects agitation that can leave no steady dense layer.
+    """
+    from .hstop import hstop_linear, theta_2  # hstop imports this module: import when needed
+
+    lin = hstop_linear(grains, theta_deg, base)
+    where = f"of this angle on the base {base.describe()}"
+    if lin.status == "finite" and hd <= lin.h_stop_d:
+        return "below_hstop", (
+            f"the depth is below h_stop = {lin.h_stop_d:.4g} d {where}: the layer stops "
+            "(the only steady state is the static layer; it flows from h > h_stop)"
+        )
+    if lin.status == "finite" and hd <= (1.0 + _NEAR_HSTOP) * lin.h_stop_d:
+        return "at_hstop", (
+            f"the depth is within {100 * _NEAR_HSTOP:g} % above h_stop = {lin.h_stop_d:.4g} d {where}, "
+            "where the flowing branch vanishes and the solver cannot follow it"
+        )
+    if isinstance(base, JohnsonJackson):
+        wall = base.with_nu_max(grains.nu_s)
+        Bw = wall.flux_factor(grains.nu_s, math.tan(math.radians(theta_deg)), grains.c1)
+        if Bw > 0.0:
+            t2 = theta_2(grains, base)
+            return "feeding_base", (
+                f"the base {base.describe()} feeds fluctuation energy into the layer (B_w = {Bw:.3g} > 0 at nu_s: "
+                f"the angle is above theta_2 = {t2:.4g} deg, where the base stops draining it, so h_stop = 0): "
+                "the agitation it injects takes the layer far from the dense (Bagnold) state the solver starts from, "
+                "and no steady solution was found from there"
+            )
+    return None
+
+
+def _no_flow(grains: Grains, theta_deg: float, h: float, base: Wall, outcome: tuple[str, str]) -> NoSteadyFlow:
+    """The NoSteadyFlow of a failed incline: the physical reason when known, else the solver's outcome."""
+    hd = h / grains.d
+    reason, text = _why_no_flow(grains, theta_deg, hd, base) or outcome
+    return NoSteadyFlow(f"theta = {theta_deg:g} deg, h = {h:g} m ({hd:.4g} d): {text}", reason)
+
+
 # --------------------------------------------------------------------------- inclined layer
 def _incline_system(
     grains: Grains, theta: float, base: Wall, density: Density, phi_b: float
@@ -248,15 +331,18 @@ def incline(
     base : Wall
         Base condition (default :class:`JohnsonJackson` with specularity 1, restitution e_n).
     g : float
-        Gravity [m/s2], > 0.
+        Gravity [m/s2], in (0, 1e6] (:data:`ektfoam.non_local.grains.G_RANGE`).
     density : {'variable', 'constant'}
         ``'variable'``: the momentum balance carries the local nu (the physics).
         ``'constant'``: it carries a constant bulk density rho, as an incompressible OpenFOAM
         solver does (``p = rho g cos(theta) (h - y)``); the constitutive relations still use nu.
     rho : float
-        Bulk density [kg/m3] for ``density='constant'`` (default ``rho_p nu`` of the local state).
+        Bulk density [kg/m3] for ``density='constant'``, in (0, rho_p] (default ``rho_p nu`` of
+        the local state). Refused with ``density='variable'``, which has no constant density.
     tol : float
-        Relative tolerance of solve_bvp.
+        Relative tolerance of solve_bvp, in [1e-13, 1e-2].
+    max_nodes : int
+        Node budget of solve_bvp, at least the starting mesh.
     guess : Profile
         A nearby solution to start from (continuation).
 
@@ -267,20 +353,27 @@ def incline(
     Raises
     ------
     ValueError
-        Bad arguments (named, with the legal range).
+        Bad arguments (:class:`ektfoam.errors.InputError`: named, with the value and what is legal).
     NoSteadyFlow
-        The angle is outside (atan mu_s, atan mu_inf), or the solver found no flowing solution
-        (e.g. below h_stop).
+        The angle is outside (atan mu_s, atan mu_inf), or the solver found no flowing solution;
+        the message gives the physical reason when it is known (below or at h_stop, a base
+        that feeds energy), else the solver's outcome in words (node budget, singular system).
     """
-    base = JohnsonJackson(1.0, grains.e_n) if base is None else base
-    for name, v, lo, hi, unit in (("theta", theta_deg, 0.0, 90.0, "deg"),):
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and lo < v < hi):
-            raise ValueError(f"{name} = {v!r} is outside the legal range ({lo:g}, {hi:g}) [{unit}]")
-    for name, v, unit in (("h", h, "m"), ("g", g, "m/s2"), ("tol", tol, "-")):
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and v > 0.0):
-            raise ValueError(f"{name} = {v!r} is outside the legal range (0, inf) [{unit}]")
-    if density not in ("variable", "constant"):
-        raise ValueError(f"density = {density!r} must be 'variable' or 'constant'")
+    grains = as_grains(grains)
+    base = JohnsonJackson(1.0, grains.e_n) if base is None else as_wall(base)
+    theta_deg = checks.real("theta_deg", theta_deg, THETA_RANGE, unit="deg", what="inclination")
+    h = checks.positive("h", h, unit="m", what="layer depth")
+    g = checks.real("g", g, G_RANGE, unit="m/s2", what="gravity")
+    density = checks.choice("density", density, ("variable", "constant"))  # type: ignore[assignment]
+    tol = checks.real("tol", tol, TOL_RANGE, what="relative tolerance of the collocation solver")
+    max_nodes = checks.integer("max_nodes", max_nodes, 1)
+    if guess is not None:
+        checks.kind("guess", guess, Profile, "a Profile (a nearby solution) or None")
+    if density == "variable" and rho is not None:
+        raise InputError(
+            f"rho = {rho!r} is not used with density = 'variable', where the momentum balance carries the "
+            "local bulk density rho_p nu; legal: rho = None, or density = 'constant' to impose a constant rho"
+        )
     theta = math.radians(theta_deg)
     mu = math.tan(theta)
     if not grains.mu_s < mu < grains.mu_inf:
@@ -288,14 +381,21 @@ def incline(
             f"theta = {theta_deg:g} deg: tan(theta) = {mu:.6g} is outside (mu_s, mu_inf) = "
             f"({grains.mu_s:.6g}, {grains.mu_inf:.6g}), i.e. outside ({math.degrees(math.atan(grains.mu_s)):.4g}, "
             f"{math.degrees(math.atan(grains.mu_inf)):.4g}) deg: "
-            + ("the layer stops at any depth" if mu <= grains.mu_s else "no steady dense flow (the layer accelerates)")
+            + ("the layer stops at any depth" if mu <= grains.mu_s else "no steady dense flow (the layer accelerates)"),
+            "window",
         )
     nu_t = grains.local_volume_fraction(mu)
     if rho is None:
         rho = grains.rho_p * nu_t
-    if isinstance(rho, bool) or not (math.isfinite(rho) and 0.0 < rho <= grains.rho_p):
-        raise ValueError(f"rho = {rho!r} is outside the legal range (0, rho_p = {grains.rho_p:g}] [kg/m3]")
+    rho = checks.real(
+        "rho",
+        rho,
+        Range(0.0, grains.rho_p, lo_open=True),
+        unit="kg/m3",
+        what=f"bulk density, <= rho_p = {grains.rho_p:g}",
+    )
     phi_b = rho / grains.rho_p
+    given = base  # as the user wrote it (nu_max unresolved): named in the messages
     base = _resolve(base, grains)
     hd = h / grains.d
     vel = math.sqrt(g * grains.d)
@@ -316,17 +416,22 @@ def incline(
         )
     else:
         eta0, Y0 = _incline_guess(grains, theta, hd, density, phi_b)
+    _check_budget(max_nodes, eta0.size)
     with np.errstate(all="ignore"):
         sol = solve_bvp(fun, bc, eta0, Y0, S=S, tol=tol, bc_tol=tol, max_nodes=max_nodes)
     if not sol.success:
-        raise NoSteadyFlow(
-            f"theta = {theta_deg:g} deg, h = {h:g} m ({hd:.4g} d): solve_bvp did not converge ({sol.message})"
-        )
+        raise _no_flow(grains, theta_deg, h, given, _solver_words(sol.status, sol.message, tol, max_nodes))
     V = sol.y[1]
     if not (np.all(np.isfinite(sol.y)) and np.all(V > 0.0) and np.all(sol.y[0] >= -1e-12 * np.max(sol.y[0]))):
-        raise NoSteadyFlow(f"theta = {theta_deg:g} deg, h = {h:g} m: the solver converged to an unphysical state")
+        raise _no_flow(
+            grains,
+            theta_deg,
+            h,
+            given,
+            ("unphysical", "the solver converged to an unphysical state (T <= 0 or p < 0 somewhere)"),
+        )
     if float(sol.y[3][0]) < _STATIC_SPEED:
-        raise NoSteadyFlow(f"theta = {theta_deg:g} deg, h = {h:g} m: only the static layer (no flow)")
+        raise _no_flow(grains, theta_deg, h, given, ("static", "the solver converged to the static layer (no flow)"))
 
     eta = _output_grid(sol.x, hd)
     P, V, w, u = sol.sol(eta)
@@ -391,7 +496,7 @@ def incline_continued(grains: Grains, theta_deg: float, h: float, base: Wall | N
     try:
         return incline(grains, theta_deg, h, base, **kw)
     except NoSteadyFlow as exc:
-        if not grains.mu_s < math.tan(math.radians(theta_deg)) < grains.mu_inf:
+        if exc.reason in ("window", "below_hstop"):  # no flowing branch to continue along
             raise
         first = exc
     walls: list[Wall | None] = [base]
@@ -406,7 +511,7 @@ def incline_continued(grains: Grains, theta_deg: float, h: float, base: Wall | N
         for hh in depths:
             prof = incline(grains, theta_deg, hh, base, guess=prof, **kw)
     except NoSteadyFlow:
-        raise first from None
+        raise NoSteadyFlow(f"{first}; continuation in specularity and depth found none either", first.reason) from None
     assert prof is not None
     return prof
 
@@ -418,10 +523,20 @@ def bagnold_profile(grains: Grains, theta_deg: float, h: float, y: npt.ArrayLike
     ``mu(I_theta) = tan(theta)`` and nu_theta the local volume fraction (variable density =
     constant density in the local model, since nu is uniform).
     """
+    grains = as_grains(grains)
+    theta_deg = checks.real("theta_deg", theta_deg, THETA_RANGE, unit="deg", what="inclination")
+    h = checks.positive("h", h, unit="m", what="layer depth")
+    g = checks.real("g", g, G_RANGE, unit="m/s2", what="gravity")
+    ya = checks.array("y", y)
     theta = math.radians(theta_deg)
+    if not grains.mu_s < math.tan(theta) < grains.mu_inf:
+        lo, hi = (math.degrees(math.atan(m)) for m in (grains.mu_s, grains.mu_inf))
+        raise InputError(
+            f"theta_deg = {theta_deg!r} is outside the steady window of the material: legal "
+            f"atan(mu_s) = {lo:.4g} < theta_deg < atan(mu_inf) = {hi:.4g} [deg] (no steady local flow outside it)"
+        )
     nu_t = grains.local_volume_fraction(math.tan(theta))
     I_t = float(grains.local.inertial_number(nu_t))
-    ya = np.asarray(y, dtype=float)
     return (
         (2.0 / 3.0)
         * I_t
@@ -464,14 +579,20 @@ def couette(
     Profile
         ``s`` is uniform (no gravity along the flow); ``p`` grows downwards with g_normal.
     """
-    for name, v in (("H", H), ("U_wall", U_wall), ("p_wall", p_wall), ("tol", tol)):
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and v > 0.0):
-            raise ValueError(f"{name} = {v!r} is outside the legal range (0, inf)")
-    if not (math.isfinite(g_normal) and g_normal >= 0.0):
-        raise ValueError(f"g_normal = {g_normal!r} is outside the legal range [0, inf) [m/s2]")
+    grains = as_grains(grains)
+    H = checks.positive("H", H, unit="m", what="gap")
+    U_wall = checks.positive("U_wall", U_wall, unit="m/s", what="speed of the upper wall")
+    p_wall = checks.positive("p_wall", p_wall, unit="Pa", what="pressure at the upper wall")
+    g_normal = checks.real(
+        "g_normal", g_normal, Range(0.0, G_RANGE.hi), unit="m/s2", what="gravity normal to the walls"
+    )
+    tol = checks.real("tol", tol, TOL_RANGE, what="relative tolerance of the collocation solver")
+    max_nodes = checks.integer("max_nodes", max_nodes, 1)
     if walls is None:
         walls = JohnsonJackson(1.0, grains.e_n)
-    lower, upper = (walls, walls) if isinstance(walls, Wall) else walls
+    lower, upper = checks.pair(
+        "walls", walls, Wall, "a Wall or a pair (lower, upper) of Walls, e.g. JohnsonJackson(specularity, restitution)"
+    )
     lower, upper = _resolve(lower, grains), _resolve(upper, grains)
     K, a, c1 = grains.K, grains.a, grains.c1
     vel = math.sqrt(p_wall / grains.rho_p)
@@ -515,12 +636,15 @@ def couette(
     if g_normal == 0.0:
         # P is a constant: keep it as an unknown with P' = 0 (the boundary condition fixes it)
         pass
+    where = f"Couette H = {H:g} m ({Hd:.4g} d), U_wall = {U_wall:g} m/s, p_wall = {p_wall:g} Pa"
+    _check_budget(max_nodes, y0.size)
     with np.errstate(all="ignore"):
         sol = solve_bvp(fun, bc, y0, Y0, p=np.array([Sig0]), tol=tol, bc_tol=tol, max_nodes=max_nodes)
     if not sol.success:
-        raise NoSteadyFlow(f"Couette H = {H:g} m, U_wall = {U_wall:g} m/s: solve_bvp did not converge ({sol.message})")
+        reason, text = _solver_words(sol.status, sol.message, tol, max_nodes)
+        raise NoSteadyFlow(f"{where}: {text}", reason)
     if not (np.all(np.isfinite(sol.y)) and np.all(sol.y[1] > 0.0)):
-        raise NoSteadyFlow("Couette: the solver converged to an unphysical state")
+        raise NoSteadyFlow(f"{where}: the solver converged to an unphysical state (T <= 0 somewhere)", "unphysical")
     yy = _output_grid(sol.x, Hd)
     P, V, w, u = sol.sol(yy)
     Sig = float(sol.p[0])

@@ -31,7 +31,30 @@ import math
 import re
 from dataclasses import dataclass
 
-__all__ = ["Wall", "NoSlipAdiabatic", "JohnsonJackson", "parse_wall"]
+from .. import checks
+from ..checks import Range
+
+__all__ = ["Wall", "NoSlipAdiabatic", "JohnsonJackson", "parse_wall", "as_wall", "WALL_RANGES", "WALL_FORM"]
+
+#: Legal ranges of the Johnson-Jackson coefficients, stated once for Python: the C++ reader's
+#: (``ektWall::read`` in src/ektRheology/boundaryConditions/ektWallConstants/ektWallConstants.C,
+#: which JohnsonJacksonEKTTheta and JohnsonJacksonEKTSlip share). :class:`JohnsonJackson`,
+#: :func:`parse_wall` (``--base jj:...``) and every message use this table;
+#: tests/python/non_local/test_wall_ranges.py reads the C++ source and checks they agree, and
+#: tests/openfoam/test_wall_ranges_cpp.py runs the C++ refusal at each bound.
+WALL_RANGES: dict[str, Range] = {
+    "specularity": Range(0.0, 1.0, lo_open=True),  # ektIO::range::leftOpen(0, 1)
+    "restitution": Range(0.0, 1.0),  # ektIO::range::closed(0, 1)
+    "nu_max": Range(0.4, 0.64, lo_open=True, hi_open=True),  # ektIO::range::open(0.4, 0.64)
+}
+#: what each coefficient is (quoted in the messages)
+_MEANING = {
+    "specularity": "specularity coefficient phi'; 0 is a perfectly smooth wall, which cannot hold a sheared layer",
+    "restitution": "particle-wall restitution e_w",
+    "nu_max": "packing of the wall's g0; default the material's nu_s",
+}
+#: the command-line form of a wall (``--base``)
+WALL_FORM = "'noslip' or 'jj:specularity=S,restitution=E[,nu_max=N]'"
 
 _PI_SQRT3 = math.pi * math.sqrt(3.0)
 
@@ -93,8 +116,9 @@ class JohnsonJackson(Wall):
     restitution : float
         Particle-wall restitution e_w [-], in [0, 1] (1: the wall dissipates nothing).
     nu_max : float
-        Packing limit in the factor nu/nu_max [-], in (0, 0.74]; ``None`` takes the material's
-        shear rigidity nu_s, where this theory's g0 diverges.
+        Packing limit in the factor nu/nu_max [-], in (0.4, 0.64) as in the C++ conditions;
+        ``None`` takes the material's shear rigidity nu_s, where this theory's g0 diverges.
+        The legal ranges are :data:`WALL_RANGES`, the C++ reader's.
 
     Notes
     -----
@@ -112,16 +136,11 @@ class JohnsonJackson(Wall):
     name = "jj"
 
     def __post_init__(self) -> None:
-        phi, ew, nm = self.specularity, self.restitution, self.nu_max
-        if not (isinstance(phi, (int, float)) and math.isfinite(phi) and 0.0 < phi <= 1.0):
-            raise ValueError(
-                f"specularity = {phi!r} is outside the legal range (0, 1] "
-                "(0 is a perfectly smooth wall, which cannot hold a sheared layer)"
-            )
-        if not (isinstance(ew, (int, float)) and math.isfinite(ew) and 0.0 <= ew <= 1.0):
-            raise ValueError(f"restitution = {ew!r} is outside the legal range [0, 1] (particle-wall restitution)")
-        if nm is not None and not (isinstance(nm, (int, float)) and math.isfinite(nm) and 0.0 < nm <= 0.74):
-            raise ValueError(f"nu_max = {nm!r} is outside the legal range (0, 0.74] (packing limit)")
+        for key in ("specularity", "restitution", "nu_max"):
+            value = getattr(self, key)
+            if key == "nu_max" and value is None:
+                continue
+            checks.real(key, value, WALL_RANGES[key], what=_MEANING[key])
 
     def _nm(self, nu_s: float) -> float:
         return nu_s if self.nu_max is None else float(self.nu_max)
@@ -166,38 +185,67 @@ _KEYS = {
 def parse_wall(text: str) -> Wall:
     """A wall model from its command-line form.
 
-    ``noslip`` or ``jj:specularity=S,restitution=E[,nu_max=N]`` (aliases ``phi``, ``e_w``).
+    ``noslip`` or ``jj:specularity=S,restitution=E[,nu_max=N]`` (aliases ``phi``, ``e_w``), each
+    coefficient in its legal range (:data:`WALL_RANGES`, the C++ conditions').
 
     Raises
     ------
     ValueError
-        Unknown model or keyword, missing or non-numeric values, values out of range; the
-        message names the offending part and the legal form.
+        Unknown model or keyword, a coefficient given twice (also through an alias), missing or
+        non-numeric values, values out of range; the message names the offending part and the
+        legal form.
 
     Examples
     --------
     >>> parse_wall("jj:specularity=0.5,restitution=0.6")
     JohnsonJackson(specularity=0.5, restitution=0.6, nu_max=None)
     """
-    form = "'noslip' or 'jj:specularity=S,restitution=E[,nu_max=N]'"
+    form = WALL_FORM
+    if not isinstance(text, str):
+        raise checks.InputError(f"base = {text!r} ({type(text).__name__}) is not a wall; legal: {form}")
     t = text.strip()
     if t == "noslip":
         return NoSlipAdiabatic()
     m = re.fullmatch(r"(jj|johnsonjackson)\s*:\s*(.*)", t, flags=re.IGNORECASE)
     if not m:
-        raise ValueError(f"base {text!r} is not a wall model: use {form}")
+        raise checks.InputError(f"base {text!r} is not a wall model: use {form}")
     values: dict[str, float] = {}
+    given: dict[str, str] = {}
     for item in filter(None, (i.strip() for i in m.group(2).split(","))):
         if "=" not in item:
-            raise ValueError(f"base {text!r}: {item!r} is not key=value; use {form}")
+            raise checks.InputError(f"base {text!r}: {item!r} is not key=value; use {form}")
         k, v = (p.strip() for p in item.split("=", 1))
         if k not in _KEYS:
-            raise ValueError(f"base {text!r}: unknown parameter {k!r}; legal: specularity, restitution, nu_max")
+            raise checks.InputError(
+                f"base {text!r}: unknown parameter {k!r}; legal: specularity (phi), restitution (e_w), nu_max"
+            )
+        key = _KEYS[k]
+        if key in given:
+            raise checks.InputError(
+                f"base {text!r}: {key} is given twice ({given[key]} and {k}={v}); legal: each parameter once"
+            )
+        given[key] = f"{k}={v}"
         try:
-            values[_KEYS[k]] = float(v)
+            number = float(v)
         except ValueError:
-            raise ValueError(f"base {text!r}: {k} = {v!r} is not a number") from None
+            raise checks.InputError(f"base {text!r}: {k} = {v!r} is not a number") from None
+        try:
+            values[key] = checks.real(key, number, WALL_RANGES[key], what=_MEANING[key])
+        except checks.InputError as exc:
+            raise checks.InputError(f"base {text!r}: {exc}") from None
     missing = [k for k in ("specularity", "restitution") if k not in values]
     if missing:
-        raise ValueError(f"base {text!r}: missing {', '.join(missing)}; use {form}")
+        raise checks.InputError(f"base {text!r}: missing {', '.join(missing)}; use {form}")
     return JohnsonJackson(values["specularity"], values["restitution"], values.get("nu_max"))
+
+
+def as_wall(value: object, name: str = "base") -> Wall:
+    """``value`` if it is a :class:`Wall`; else an InputError naming the argument and what is legal.
+
+    A string is refused with the hint to parse it (``parse_wall``): the API takes wall objects,
+    the command line their text form.
+    """
+    legal = "a wall; legal: NoSlipAdiabatic() or JohnsonJackson(specularity, restitution[, nu_max])"
+    if isinstance(value, str):
+        legal += f", or parse_wall({value!r}) for the command-line form {WALL_FORM}"
+    return checks.kind(name, value, Wall, legal)

@@ -15,7 +15,14 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from .. import checks
+from ..checks import Range
 from .table import Segment, Table, TableError, hermite
+
+#: Legal tolerance (max relative error of mu and alpha) of a table: the C++ EKTtable's
+#: ``tolerance`` range (src/ektRheology/muILaws/EKTtable/EKTtable.C, ektIO::range::closed(1e-13, 1e-2)),
+#: stated once for Python: build_ekt_table, build_user_table and ``ektfoam advise`` use it.
+TOLERANCE_RANGE = Range(1e-13, 1e-2)
 
 #: interior check points per interval (t = j/(CHECK_POINTS+1)); t = 1/2 is among them.
 CHECK_POINTS = 11
@@ -125,13 +132,11 @@ def _build(exact: Exact, cuts: list[float], tol: float, has_alpha: bool, n_max: 
 
 
 def _check_range(I_min: float, I_max: float, tolerance: float) -> None:
-    for name, v in (("I_min", I_min), ("I_max", I_max)):
-        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-            raise ValueError(f"{name} = {v!r} must be a finite number > 0")
+    checks.positive("I_min", I_min, what="inertial number")
+    checks.positive("I_max", I_max, what="inertial number")
     if not I_max > I_min:
-        raise ValueError(f"I_max = {I_max!r} must be > I_min = {I_min!r}")
-    if not (isinstance(tolerance, (int, float)) and 1e-13 <= tolerance <= 1e-2):
-        raise ValueError(f"tolerance = {tolerance!r} must be in [1e-13, 1e-2]")
+        raise checks.InputError(f"I_max = {I_max!r} must be > I_min = {I_min!r}")
+    checks.real("tolerance", tolerance, TOLERANCE_RANGE, what="max relative error of mu and alpha, as EKTtable")
 
 
 def build_ekt_table(
@@ -157,6 +162,12 @@ def build_ekt_table(
     """
     from .. import __version__
 
+    checks.provides(
+        "model",
+        model,
+        ("mu", "dmu_dlnI", "volume_fraction", "dalpha_dlnI", "I_freeze", "I_dense", "e_n", "mu_p", "nu_s", "mu_s"),
+        "an EKT model; legal: ektfoam.EKT(e_n, mu_p)",
+    )
     _check_range(I_min, I_max, tolerance)
     exact = Exact(model.mu, model.dmu_dlnI, model.volume_fraction, model.dalpha_dlnI)
     cuts = [math.log(I_min)]
@@ -204,10 +215,10 @@ def build_user_table(
 
     from .. import __version__
 
-    I = np.asarray(I, dtype=float)
-    mu = np.asarray(mu, dtype=float)
+    I = checks.array("I", I, allow_nan=True)  # NaN: refused below, with its row
+    mu = checks.array("mu", mu, allow_nan=True)
     has_alpha = alpha is not None
-    al = np.asarray(alpha, dtype=float) if has_alpha else np.zeros_like(mu)
+    al = checks.array("alpha", alpha, allow_nan=True) if alpha is not None else np.zeros_like(mu)
     where = source or "user data"
     if I.ndim != 1 or len(I) < 3 or mu.shape != I.shape or al.shape != I.shape:
         raise TableError(f"{where}: needs >= 3 rows of equal length (got I {I.shape}, mu {mu.shape})")

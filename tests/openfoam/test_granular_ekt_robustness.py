@@ -15,6 +15,10 @@ Issue 13 asks for static zones without a NaN and for refusals with a message; is
 from __future__ import annotations
 
 import math
+import os
+import re
+import shutil
+import subprocess
 import sys
 from pathlib import Path
 
@@ -22,7 +26,8 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent / "cases"))
-import nonlocal_helpers as nh
+import granular_helpers as gh  # noqa: E402
+import nonlocal_helpers as nh  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 THETA = 25.0
@@ -210,3 +215,321 @@ def test_interfoam_granular_phase_is_refused(openfoam, tmp_path):
     assert proc.returncode > 0
     assert SIGNAL not in out
     assert "single-phase only" in out and "granularMuI" in out, out[-3000:]
+
+
+# --- Robustness, round 3 (issue 25): fields, keywords and wall conditions of granularEKT --------
+#
+# Every run below is the tutorial column on 8 cells, refused (or run) in its first steps: the
+# refusals come when the model is read, before the time loop, with the same one-line message
+# whether floating-point trapping is on or off.
+
+NY = 8
+#: the largest legal Theta, c^2 [m2/s2], as the messages print it (%.10g)
+C2 = f"{299792458.0**2:.10g}"
+
+
+@pytest.fixture(scope="module")
+def column8(tmp_path_factory, openfoam) -> Path:
+    """The tutorial column on 8 cells, mesh built, 2 steps of 1e-3 s, a write at every step."""
+    c = nh.make_case(tmp_path_factory.mktemp("column8") / "base", ny=NY, end_time=0.002,
+                     write_interval=0.001)
+    _fixed_step(c, 1e-3)
+    return c
+
+
+def _copy(base: Path, dst: Path) -> Path:
+    shutil.copytree(base, dst, ignore=shutil.ignore_patterns("log.*"))
+    return dst
+
+
+def _edit(path: Path, old: str, new: str) -> None:
+    text = path.read_text()
+    assert old in text, f"{old!r} not in {path}"
+    path.write_text(text.replace(old, new, 1))
+
+
+def _set_patch(case: Path, time: str, field: str, patch: str, body: str) -> None:
+    """Replace the entries of one patch of a field file (ascii) by ``body``."""
+    path = case / time / field
+    text = path.read_text()
+    new, n = re.subn(rf"(\n    {patch}\n    \{{\n)(.*?)(\n    \}})", lambda m: m.group(1) + body + m.group(3),
+                     text, count=1, flags=re.S)
+    assert n == 1, f"no patch {patch} in {path}"
+    path.write_text(new)
+
+
+def _refused(proc, case: Path, fragments: list[str], io: bool = False) -> str:
+    """Exit 1 with a FatalError (no signal, no stack trace), every fragment, no time written."""
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 1, f"exit {proc.returncode}:\n{out[-3000:]}"
+    assert "sigFpe" not in out and "#0 " not in out, out[-3000:]
+    assert ("FOAM FATAL IO ERROR" if io else "FOAM FATAL ERROR") in out, out[-3000:]
+    for fragment in fragments:
+        assert fragment in out, f"{fragment!r} not in:\n{out[-3000:]}"
+    written = set(nh.times(case)) - proc.times_before
+    assert not written, f"times written: {sorted(written)}"
+    return out
+
+
+def _run(case: Path, trap: str = "true") -> subprocess.CompletedProcess[str]:
+    """pimpleFoam with FOAM_SIGFPE set; the times that existed before are kept on the result."""
+    before = set(nh.times(case))
+    proc = subprocess.run(["pimpleFoam"], cwd=case, capture_output=True, text=True, timeout=300,
+                          env=dict(os.environ, FOAM_SIGFPE=trap), check=False)
+    (case / "log.pimpleFoam").write_text(proc.stdout + proc.stderr)
+    out = proc.stdout + proc.stderr
+    assert ("trapFpe: Floating point exception trapping enabled" in out) == (trap == "true")
+    proc.times_before = before  # type: ignore[attr-defined]
+    return proc
+
+
+# --- class 2: non-finite or unphysical Theta, at the start and on restart -------------------------
+
+def _theta_values(kind: str) -> np.ndarray:
+    T = np.full(NY, 1e-4)
+    if kind == "nan1":
+        T[3] = np.nan
+    elif kind == "inf2":
+        T[[0, 5]] = np.inf
+    elif kind == "neg1":
+        T[2] = -1e-6
+    return T
+
+
+BAD_THETA = [
+    # (id, how: "binary" values | "ascii" internalField | "wall" base patch, fragments)
+    ("one NaN cell (binary)", ("binary", "nan1"), ["1 of 8 cells NaN or Inf"]),
+    ("+Inf in 2 cells (binary)", ("binary", "inf2"), ["2 of 8 cells NaN or Inf"]),
+    ("one negative cell (binary)", ("binary", "neg1"), ["1 of 8 cells out of range, values -1e-06 m2/s2"]),
+    ("uniform -1e-4", ("ascii", "uniform -1e-4"), ["8 of 8 cells", "out of range, values -0.0001 m2/s2"]),
+    ("uniform 1e300", ("ascii", "uniform 1e300"), ["8 of 8 cells", "values 1e+300 m2/s2"]),
+    ("wall fixedValue -1", ("wall", "type fixedValue; value uniform -1;"),
+     ["0 of 8 cells and 1 boundary faces out of range, values -1 m2/s2", "boundary faces by patch: base 1"]),
+]
+
+
+@pytest.mark.parametrize("trap", ["true", "false"], ids=["FOAM_SIGFPE on", "FOAM_SIGFPE off"])
+@pytest.mark.parametrize("name,how,fragments", BAD_THETA, ids=[b[0] for b in BAD_THETA])
+def test_bad_theta_field_is_refused(column8, tmp_path, trap, name, how, fragments):
+    """Before: SIGFPE in solveTheta (NaN, 1e300) or with trapping off a run to exit 0 writing
+    `uniform nan`; a negative Theta (cells or a fixedValue wall) silently floored."""
+    c = _copy(column8, tmp_path / "c")
+    kind, what = how
+    if kind == "binary":
+        gh.write_binary_internal(c / "0" / "Theta", _theta_values(what))
+    elif kind == "ascii":
+        _edit(c / "0" / "Theta", "internalField   uniform 1e-4;", f"internalField   {what};")
+    else:
+        _set_patch(c, "0", "Theta", "base", f"        {what}")
+    _refused(_run(c, trap), c, ["FOAM FATAL ERROR", "granularEKT nu: field 'Theta' at time 0 (time index 0)",
+                                *fragments, f"legal 0 <= Theta < {C2} m2/s2", "Fix 0/Theta"])
+
+
+@pytest.mark.parametrize("kind", ["negative cell (ascii)", "NaN cell (binary)"])
+def test_restart_with_bad_theta_is_refused(column8, tmp_path, kind):
+    """A run restarted from a written time whose Theta has a bad cell: refused naming that time."""
+    c = _copy(column8, tmp_path / "c")
+    proc = _run(c)
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    last = nh.times(c)[-1]
+    T = nh.internal(c, last, "Theta")
+    assert T.shape == (NY,) and np.all(np.isfinite(T))
+    if kind.startswith("negative"):
+        T[4] = -2e-7
+        text = (c / last / "Theta").read_text()
+        new = re.sub(r"internalField\s+nonuniform List<scalar>\s*\n?\s*8\s*\(.*?\)\s*;",
+                     "internalField   nonuniform List<scalar> 8(" + " ".join(repr(float(v)) for v in T) + ");",
+                     text, count=1, flags=re.S)
+        assert new != text
+        (c / last / "Theta").write_text(new)
+        fragments = ["1 of 8 cells out of range, values -2e-07 m2/s2"]
+    else:
+        T[4] = np.nan
+        gh.write_binary_internal(c / last / "Theta", T)
+        fragments = ["1 of 8 cells NaN or Inf"]
+    cd = c / "system" / "controlDict"
+    nh.set_entry(cd, "startFrom", "latestTime")
+    nh.set_entry(cd, "endTime", "0.004")
+    _refused(_run(c), c, [f"field 'Theta' at time {last}", *fragments, f"Fix {last}/Theta"])
+
+
+@pytest.mark.parametrize("value", ["0", "8e16"])
+def test_legal_theta_extremes_run(column8, tmp_path, value):
+    """Theta = 0 (at rest, floored at ThetaMin) and just below c^2: legal, two steps, finite."""
+    c = _copy(column8, tmp_path / "c")
+    _edit(c / "0" / "Theta", "internalField   uniform 1e-4;", f"internalField   uniform {value};")
+    _no_signal(_run(c), c)
+    _finite(c, nh.times(c)[-1])
+
+
+# --- class 3: keywords granularEKT would read and not apply, or misread --------------------------
+
+TP = "constant/transportProperties"
+REG = "    regularisation  none;           // granularEKT forms nu_eff from Theta itself"
+LAW = "    law             EKTdirect;      // EKTdirect | EKTtable: the theory of the closures"
+KEYWORDS = [
+    # (id, [(old line, new line)], fragments)
+    ("regularisation cap", [(REG, "    regularisation cap; nuMax 1e2; nuMin 1e-6;")],
+     ["'regularisation cap' would be reported and not applied", "legal regularisation for granularEKT is none",
+      "remove (nuMax nuMin)"]),
+    ("regularisation additive", [(REG, "    regularisation additive; delta 1e-3;")],
+     ["'regularisation additive'", "remove (delta)"]),
+    ("none with nuMax", [(REG, "    regularisation none; nuMax 1e2;")],
+     ["Keyword(s) (nuMax) of granularMuICoeffs would be read and not applied", "'nuMax': a keyword of regularisation cap"]),
+    ("EKTtable tolerance", [(LAW, "    law EKTtable; tolerance 1e-6; I_max 100;")],
+     ["(I_max tolerance)", "'tolerance': the table of law EKTtable"]),
+    ("interface", [(REG, REG + "\n    interface mixture;")], ["'interface': interFoam's interface treatment"]),
+    ("law JopForterrePouliquen", [(LAW, "    law JopForterrePouliquen; mu_s 0.3; mu_2 0.6; I_0 0.3;")],
+     ["Entry 'law' = JopForterrePouliquen is not legal for transportModel granularEKT",
+      "legal law for granularEKT is one of (EKTdirect EKTtable)"]),
+    ("lowIRegularisation BarkerGray", [(REG, REG + "\n    lowIRegularisation BarkerGray;")],
+     ["'lowIRegularisation' = BarkerGray would not be applied", "legal lowIRegularisation for granularEKT is none"]),
+    ("writeFields (mu alpha L)", [(REG, REG + "\n    writeFields (mu alpha L);")],
+     ["writeFields (mu alpha L): transportModel granularEKT does not compute them",
+      "legal writeFields for granularEKT: (I pressure)", "'mu': its stress ratio is the field muEKT"]),
+    ("writeFields (illPosed I)", [(REG, REG + "\n    writeFields (illPosed I);")], ["writeFields (illPosed)"]),
+    ("pressure Theta", [("    pressure        p;", "    pressure Theta;")],
+     ["Entry 'Theta' = Theta of granularEKTCoeffs", "entry 'pressure' = Theta of granularMuICoeffs name the same field"]),
+    ("Theta p", [("    Theta           Theta;", "    Theta p;")], ["'pressure' = p of granularMuICoeffs name the same field"]),
+    ("Theta U", [("    Theta           Theta;", "    Theta U;")],
+     ["Entry 'Theta' = U of granularEKTCoeffs", "names a field that exists already (a volVectorField"]),
+    ("Theta nuEKT", [("    Theta           Theta;", "    Theta nuEKT;")], ["names a field that exists already"]),
+    ("misspelt e_N", [("    e_n             0.7;", "    e_N             0.7;")], ["'e_N': did you mean 'e_n'?"]),
+    # class 8: OpenFOAM's token error ("Wrong token type - expected word, found ... label 1")
+    ("conduction 1", [("    conduction      on;", "    conduction      1;")],
+     ["Entry 'conduction' (the conduction term of the Theta equation) = 1 is not legal: legal conduction is on or off"]),
+    ("ddtTheta (on)", [("    ddtTheta        on;", "    ddtTheta        (on);")], ["legal ddtTheta is on or off"]),
+    ("conduction maybe", [("    conduction      on;", "    conduction      maybe;")], ["= maybe is not legal"]),
+    ("Theta 1", [("    Theta           Theta;", "    Theta 1;")], ["= 1 is not legal: legal Theta is one word"]),
+]
+
+
+@pytest.mark.parametrize("name,edits,fragments", KEYWORDS, ids=[k[0] for k in KEYWORDS])
+def test_granular_ekt_keyword_not_applied_is_refused(column8, tmp_path, name, edits, fragments):
+    """Before: regularisation cap reported active and not applied, writeFields written from the
+    local law at the start and never updated, pressure Theta / Theta p read the one as the other,
+    conduction 1 an OpenFOAM token error."""
+    c = _copy(column8, tmp_path / "c")
+    for old, new in edits:
+        _edit(c / TP, old, new)
+    _refused(_run(c), c, fragments, io=True)
+
+
+def test_granular_ekt_writes_I_and_pressure(column8, tmp_path):
+    """writeFields (I pressure): computed from granularEKT's own state at each write time."""
+    from ektfoam import theory
+
+    c = _copy(column8, tmp_path / "c")
+    _edit(c / TP, REG, REG + "\n    writeFields (I pressure);")
+    _no_signal(_run(c), c)
+    t = nh.times(c)[-1]
+    p = nh.internal(c, t, "p")
+    p_pa = nh.internal(c, t, "pGranular")
+    rho, rho_p, p_min, theta_min = 1400.0, 2500.0, 1e-3, 1e-10
+    np.testing.assert_allclose(p_pa, np.maximum(rho * p, p_min), rtol=2e-9)   # 10 digits written
+    # mu = K d gammaDot / Theta^1/2 (muEKT) and I = gammaDot d / (p_Pa/rho_p)^1/2 from the same
+    # gammaDot: I = mu (Theta rho_p / p_Pa)^1/2 / K, K = c2/c1 of the theory
+    c1, c2, _, _ = (float(x) for x in theory.nuG_coefficients(0.7, 0.5))
+    I = nh.internal(c, t, "I")
+    T = np.maximum(nh.internal(c, t, "Theta"), theta_min)
+    mu = nh.internal(c, t, "muEKT")
+    assert np.all(I > 0)
+    np.testing.assert_allclose(I, mu * np.sqrt(T * rho_p / p_pa) / (c2 / c1), rtol=1e-6)
+
+
+@pytest.mark.parametrize("shift,floored", [(0.0, False), (-1e3, True)])
+def test_granular_ekt_counts_and_warns_floored_pressure(column8, tmp_path, shift, floored):
+    """Before: granularMuI counted the cells at pMin, granularEKT did not (negative p everywhere
+    went unreported)."""
+    c = _copy(column8, tmp_path / "c")
+    slope = c / "constant" / "slope"
+    text = slope.read_text()
+    m = re.search(r"pRefValue (\S+);", text)
+    slope.write_text(text.replace(m.group(0), f"pRefValue {float(m.group(1)) + shift!r};"))
+    _no_signal(_run(c), c)
+    log = (c / "log.pimpleFoam").read_text()
+    counts = [int(x) for x in re.findall(r"granularEKT nu: 8 cells, \d+ at ThetaMin, \d+ at nuEffMax, "
+                                         r"(\d+) at pMin \(p <= pMin\)", log)]
+    assert counts, log[-2000:]
+    warned = "granularEKT nu: the pressure 'p' is at or below pMin" in log
+    p = nh.internal(c, nh.times(c)[-1], "p")
+    if floored:
+        assert np.all(p * 1400 <= 1e-3) and counts[-1] == NY and warned, counts
+    else:
+        assert counts[-1] == int(np.sum(p * 1400 <= 1e-3)) < NY // 2 and not warned, counts
+
+
+# --- class 4: the Johnson-Jackson wall conditions ------------------------------------------------
+
+JJ_THETA = ("        type            JohnsonJacksonEKTTheta;\n        specularity     1;\n"
+            "        restitution     0.7;\n        value           uniform 1e-4;")
+JJ_U = "        type            JohnsonJacksonEKTSlip;\n        specularity     1;\n        value           uniform (0 0 0);"
+WALLS = [
+    # (id, field, body of patch base, fragments)
+    ("Theta nu_maxx", "Theta", JJ_THETA + "\n        nu_maxx 0.6;",
+     ["Unknown keyword(s) 1(nu_maxx)", "(boundary condition JohnsonJacksonEKTTheta)", "'nu_maxx': did you mean 'nu_max'?"]),
+    ("Theta Specularity", "Theta", JJ_THETA + "\n        Specularity 0.5;", ["'Specularity': did you mean 'specularity'?"]),
+    ("Theta restitutionn", "Theta", JJ_THETA + "\n        restitutionn 0.9;", ["'restitutionn': did you mean 'restitution'?"]),
+    ("U restitution", "U", JJ_U + "\n        restitution 0.7;",
+     ["Entry 'restitution' of boundary condition JohnsonJacksonEKTSlip would not be applied",
+      "e_w belongs to JohnsonJacksonEKTTheta"]),
+    ("U refvalue", "U", JJ_U + "\n        refvalue uniform (1 0 0);", ["'refvalue': did you mean 'refValue'?"]),
+    ("U valueFraction", "U", JJ_U + "\n        valueFraction uniform 1;",
+     ["Unknown keyword(s) 1(valueFraction)", "(boundary condition JohnsonJacksonEKTSlip)"]),
+    ("U nu_max 0.3 (range kept)", "U", JJ_U + "\n        nu_max 0.3;", ["= 0.3 is out of range: legal 0.4 < nu_max < 0.64"]),
+]
+
+
+@pytest.mark.parametrize("name,field,body,fragments", WALLS, ids=[w[0] for w in WALLS])
+def test_wall_condition_entry_not_applied_is_refused(column8, tmp_path, name, field, body, fragments):
+    """Before: a misspelt entry dropped silently (the default used, not written back),
+    restitution on the slip condition ignored."""
+    c = _copy(column8, tmp_path / "c")
+    _set_patch(c, "0", field, "base", body)
+    _refused(_run(c), c, fragments, io=True)
+
+
+PAIRS = [
+    # (id, U entries after type, Theta entries after type, fragments)
+    ("specularity 0.5 / 1", "specularity 0.5;", "specularity 1; restitution 0.7;",
+     ["specularity 0.5 on U and 1 on Theta"]),
+    ("nu_max on U only", "specularity 1; nu_max 0.6;", "specularity 1; restitution 0.7;",
+     ["nu_max 0.6 on U and no nu_max (the material's nu_s = 0.58590"]),
+    ("nu_max 0.6 / 0.55", "specularity 1; nu_max 0.6;", "specularity 1; restitution 0.7; nu_max 0.55;",
+     ["nu_max 0.6 on U and nu_max 0.55 on Theta"]),
+]
+
+
+@pytest.mark.parametrize("name,u,theta,fragments", PAIRS, ids=[p[0] for p in PAIRS])
+def test_one_wall_has_one_specularity_and_nu_max(column8, tmp_path, name, u, theta, fragments):
+    """Before: different specularity or nu_max for U and Theta on the same wall accepted."""
+    c = _copy(column8, tmp_path / "c")
+    _set_patch(c, "0", "U", "base", f"        type JohnsonJacksonEKTSlip; {u} value uniform (0 0 0);")
+    _set_patch(c, "0", "Theta", "base", f"        type JohnsonJacksonEKTTheta; {theta} value uniform 1e-4;")
+    _refused(_run(c), c, ["Patch base: JohnsonJacksonEKTSlip on U and JohnsonJacksonEKTTheta on Theta",
+                          *fragments, "legal: the same specularity and nu_max in both"])
+
+
+def test_wall_conditions_write_back_every_entry(column8, tmp_path):
+    """Every entry read is written back (a restart reads the same wall), and the restart runs."""
+    from foamlib import FoamFieldFile
+
+    c = _copy(column8, tmp_path / "c")
+    _set_patch(c, "0", "U", "base", JJ_U.replace("specularity     1;", "specularity     0.3;")
+               + "\n        nu_max 0.62;\n        refValue uniform (0.01 0 0);")
+    _set_patch(c, "0", "Theta", "base", JJ_THETA.replace("specularity     1;", "specularity     0.3;")
+               .replace("restitution     0.7;", "restitution     0.85;") + "\n        nu_max 0.62;")
+    _no_signal(_run(c), c)
+    last = nh.times(c)[-1]
+    u = FoamFieldFile(c / last / "U").boundary_field["base"]
+    th = FoamFieldFile(c / last / "Theta").boundary_field["base"]
+    assert (u["type"], float(u["specularity"]), float(u["nu_max"])) == ("JohnsonJacksonEKTSlip", 0.3, 0.62)
+    np.testing.assert_array_equal(np.asarray(u["refValue"], float).reshape(-1, 3)[0], [0.01, 0, 0])
+    assert "restitution" not in u
+    assert (th["type"], float(th["specularity"]), float(th["restitution"]), float(th["nu_max"])) == \
+        ("JohnsonJacksonEKTTheta", 0.3, 0.85, 0.62)
+    cd = c / "system" / "controlDict"
+    nh.set_entry(cd, "startFrom", "latestTime")
+    nh.set_entry(cd, "endTime", "0.003")
+    _no_signal(_run(c), c)
+    assert nh.times(c)[-1] == "0.003"

@@ -93,16 +93,7 @@ def test_grain_scale_that_overflows_I_is_refused(openfoam, tmp_path, entries, fr
 
 # --- 2. non-finite fields in a real solver -------------------------------------------------------
 
-def _write_binary_internal(path: Path, values: np.ndarray) -> None:
-    """Rewrite a field file's internalField in binary (ascii cannot hold NaN: the reader refuses)."""
-    text = path.read_text()
-    a = np.ascontiguousarray(values, dtype="<f8")
-    kind = "scalar" if a.ndim == 1 else "vector"
-    head, rest = text.split("internalField", 1)
-    tail = rest.split(";", 1)[1]
-    head = re.sub(r"format\s+ascii;", "format      binary;", head)
-    data = f"internalField   nonuniform List<{kind}> {a.shape[0]}\n(".encode() + a.tobytes() + b")\n;"
-    path.write_bytes(head.encode() + data + tail.encode())
+_write_binary_internal = gh.write_binary_internal
 
 
 N_CELLS = 100   # the cavity template
@@ -262,3 +253,124 @@ def test_corrupted_field_names_file_and_time(tmp_path, finished_cavity, damage):
     assert r.returncode == 2 and len(lines) == 1 and "Traceback" not in r.stderr, r.stderr[-2000:]
     assert f"{latest}/p" in lines[0] and f"at time {latest}" in lines[0], lines[0]
     assert not (tmp_path / "report").exists()
+
+
+# --- Robustness, round 3 (issue 25): huge doubles in the new terms, word entries ---------------
+
+JOP = (0.38, 0.64, 0.279)
+# up to the largest number OpenFOAM's reader takes; 1e155: SIGFPE in mu_inf I^2 before
+HUGE_I_JOP = [1e-3, 1.0, 1e100, 1e154, 1e155, 1e200, 1e300]
+
+
+def _jop_exact(I: float, mu_inf: float) -> tuple[float, float]:
+    """mu and d mu/d ln I of Barker & Gray's form in exact rational arithmetic (no overflow)."""
+    from fractions import Fraction as F
+
+    mu_s, mu_2, I_0 = (F(v) for v in JOP)
+    i, m = F(I), F(mu_inf)
+    mu = (mu_s * I_0 + mu_2 * i + m * i * i) / (I_0 + i)
+    dmu = i * ((mu_2 - mu_s) * I_0 + m * i * (i + 2 * I_0)) / (i + I_0) ** 2
+    return float(mu), float(dmu)
+
+
+@pytest.mark.parametrize("mu_inf", [0.05, 1.0])
+def test_jop_mu_inf_is_total_up_to_huge_I(openfoam, tmp_path, mu_inf):
+    """JFP with mu_inf: mu ~ mu_inf I finite up to the largest I (the kernel's I -> inf), its
+    slope and the well-posedness criterion too (C held large where mu^2 would overflow)."""
+    case = gh.eval_case(tmp_path / "c", gh.Model(law="JopForterrePouliquen", jop=JOP, write_fields=(),
+                                                 extra=f"mu_inf {mu_inf!r};"))
+    proc = gh.ekteval(case, "-I", gh.fmt_list(HUGE_I_JOP), "-derivatives", check=False)
+    assert proc.returncode == 0 and "sigFpe" not in proc.stdout + proc.stderr, (proc.stdout + proc.stderr)[-2000:]
+    _, cols, rows = gh.parse_ekteval(proc.stdout)
+    assert rows.shape[0] == len(HUGE_I_JOP) and np.all(np.isfinite(rows))
+    exact = np.array([_jop_exact(I, mu_inf) for I in HUGE_I_JOP])
+    np.testing.assert_allclose(rows[:, cols.index("mu")], exact[:, 0], rtol=1e-12)
+    np.testing.assert_allclose(rows[:, cols.index("dmu_dlnI")], exact[:, 1], rtol=1e-12)
+    proc = gh.ekteval(case, "-I", gh.fmt_list(HUGE_I_JOP), "-wellposedness", check=False)
+    assert proc.returncode == 0 and "sigFpe" not in proc.stdout + proc.stderr, (proc.stdout + proc.stderr)[-2000:]
+    _, cols, rows = gh.parse_ekteval(proc.stdout)
+    assert np.all(np.isfinite(rows))
+    C = rows[:, cols.index("C")]
+    mu, n = exact[:, 0], exact[:, 1] / exact[:, 0]
+    with np.errstate(over="ignore"):
+        C_exact = 4 * n * n - 4 * n + (mu * (1 - n / 2)) ** 2
+    big = C_exact > 1e299
+    np.testing.assert_allclose(C[~big], C_exact[~big], rtol=1e-9)
+    assert np.all(C[big] >= 1e299)       # ill-posed beyond doubt: mu (1 - n/2) above 1e150
+
+
+STRESS_LAWS = {
+    "EKTdirect": dict(),
+    "JFP mu_inf 1": dict(law="JopForterrePouliquen", jop=JOP, extra="mu_inf 1;"),
+}
+STRESS_REGS = {
+    "cap": ("cap", {"nuMax": 0.05, "nuMin": 1e-5}),
+    "cap nuMax 1e200": ("cap", {"nuMax": 1e200, "nuMin": 1e-5}),
+    "additive": ("additive", {"delta": 1e-3}),            # gammaDot^2 overflowed (SIGFPE) before
+    "additive delta 1e200": ("additive", {"delta": 1e200}),
+    "Papanastasiou": ("Papanastasiou", {"m": 1e3}),
+    "none": ("none", {}),
+}
+HUGE_STATES = [(1e299, 1e299), (1.0, 1e299), (1e-3, 1e299), (1e299, 0.0), (1e-3, 1e200), (1e299, 1e-3),
+               (1e299, 1e160)]
+
+
+@pytest.mark.parametrize("reg", list(STRESS_REGS))
+@pytest.mark.parametrize("law", list(STRESS_LAWS))
+def test_huge_strain_rate_and_stress_through_every_regularisation(openfoam, tmp_path, law, reg):
+    """Round 2 held I and rho p at the largest double with regularisation cap; the others (and
+    the stress of mu_inf I) overflowed: additive formed gammaDot^2, none nuLimit gammaDot,
+    Papanastasiou tau m."""
+    name, coeffs = STRESS_REGS[reg]
+    case = gh.eval_case(tmp_path / "c", gh.Model(write_fields=(), regularisation=name, reg=coeffs,
+                                                 **STRESS_LAWS[law]))
+    states = "(" + " ".join(f"({p!r} {g!r})" for p, g in HUGE_STATES) + ")"
+    for kinematic in ((), ("-kinematic",)):
+        proc = gh.ekteval(case, "-state", states, *kinematic, check=False)
+        out = proc.stdout + proc.stderr
+        assert proc.returncode == 0 and "sigFpe" not in out, out[-2000:]
+        rows = _values(proc)
+        assert rows.shape[0] == len(HUGE_STATES) and np.all(np.isfinite(rows)), rows
+        assert np.all(rows[:, -1] > 0)
+
+
+@pytest.mark.parametrize("value,shown", [("1e300", "1e+300"), ("1.5", "1.5"), ("-0.1", "-0.1")])
+def test_unphysical_mu_inf_is_refused(openfoam, tmp_path, value, shown):
+    case = gh.eval_case(tmp_path / "c", gh.Model(law="JopForterrePouliquen", jop=JOP, write_fields=(),
+                                                 extra=f"mu_inf {value};"))
+    _refused(case, [f"Entry 'mu_inf' (high-I term of Barker & Gray (2017)", f") = {shown} is out of range",
+                    "legal 0 <= mu_inf <= 1"])
+
+
+@pytest.mark.parametrize("rho", [0.5, 1e-3])
+def test_light_bulk_density_with_kinematic_pressure(openfoam, tmp_path, rho):
+    """rho < 1 kg/m3 (legal: > 0): the overflow guard of rho p was itself largest/rho, an
+    overflow (SIGFPE at the first evaluation of any kinematic pressure)."""
+    model = gh.Model(write_fields=(), rho=rho)
+    case = gh.eval_case(tmp_path / "c", model)
+    p, g = np.array([1.0, 1e3]), np.array([1.0, 10.0])
+    proc = gh.ekteval(case, "-state", "(" + " ".join(f"({float(a)!r} {float(b)!r})" for a, b in zip(p, g)) + ")",
+                      "-kinematic", check=False)
+    assert proc.returncode == 0 and "sigFpe" not in proc.stdout + proc.stderr, (proc.stdout + proc.stderr)[-2000:]
+    rows = _values(proc)
+    np.testing.assert_allclose(rows[:, -1], model.nu(p, True, g, rho), rtol=1e-9)
+
+
+@pytest.mark.parametrize("model,fragments", [
+    (dict(law="1"), ["Entry 'law' (the mu(I) curve", "= 1 is not legal: legal law is one word"]),
+    (dict(pressure="1"), ["Entry 'pressure' (name of the pressure field) = 1 is not legal",
+                          "legal pressure is one word (a name)"]),
+    (dict(regularisation="2", reg={}), ["Entry 'regularisation' (the regularisation of gammaDot -> 0) = 2",
+                                        "legal regularisation is one of"]),
+    (dict(law="EKTtable", extra="belowRange 3;"), ["Entry 'belowRange'", "= 3 is not legal",
+                                                   "legal belowRange is one of"]),
+    (dict(extra="interface (mixture alphaWeighted);"),
+     ["Entry 'interface'", "= ( mixture alphaWeighted ) is not legal", "legal interface is one of"]),
+    (dict(extra="lowIRegularisation 0;"), ["Entry 'lowIRegularisation'", "legal lowIRegularisation is one of"]),
+], ids=["law 1", "pressure 1", "regularisation 2", "belowRange 3", "interface (list)", "lowIRegularisation 0"])
+def test_word_entry_given_a_number_or_list_is_refused(openfoam, tmp_path, model, fragments):
+    """Before: OpenFOAM's 'Wrong token type - expected word, found on line 9: label 1', without
+    the entry's meaning or what is legal."""
+    case = gh.eval_case(tmp_path / "c", gh.Model(write_fields=(), **model))
+    msg = _refused(case, fragments)
+    assert "Wrong token type" not in msg

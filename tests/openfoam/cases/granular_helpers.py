@@ -198,6 +198,20 @@ def make_case(dst: Path, template: str, model: Model, application: str, mesh: bo
 
 # --- fields ----------------------------------------------------------------------------------
 
+def write_binary_internal(path: Path, values: np.ndarray) -> None:
+    """Rewrite a field file's internalField in binary (ascii cannot hold NaN: the reader refuses)."""
+    import re
+
+    text = path.read_text()
+    a = np.ascontiguousarray(values, dtype="<f8")
+    kind = "scalar" if a.ndim == 1 else "vector"
+    head, rest = text.split("internalField", 1)
+    tail = rest.split(";", 1)[1]
+    head = re.sub(r"format\s+ascii;", "format      binary;", head)
+    data = f"internalField   nonuniform List<{kind}> {a.shape[0]}\n(".encode() + a.tobytes() + b")\n;"
+    path.write_bytes(head.encode() + data + tail.encode())
+
+
 def read_internal(case: Path, time: str, name: str) -> np.ndarray:
     """The internal field, exact (foamlib parses every digit of writePrecision 17)."""
     from foamlib import FoamFieldFile

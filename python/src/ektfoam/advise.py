@@ -371,7 +371,7 @@ ACCURACY_RANGE = Range(TOLERANCE_RANGE.lo, 0.5, hi_open=True)
 
 def check_accuracy(accuracy: object) -> float:
     """``--accuracy`` within :data:`ACCURACY_RANGE`, else one line naming the model's table tolerance range."""
-    value = checks.real("--accuracy", accuracy, what="max relative error of mu")
+    value = float(accuracy) if isinstance(accuracy, (int, float)) and not isinstance(accuracy, bool) else math.nan
     if not ACCURACY_RANGE.contains(value):
         raise checks.InputError(
             f"--accuracy = {accuracy!r} is outside the legal range {ACCURACY_RANGE.interval()}: the recommended "

@@ -8,7 +8,7 @@ the same way everywhere: an :class:`ektfoam.errors.InputError` (a ``ValueError``
 the value given and what is legal::
 
     theta_deg = nan is not a number; legal range (0, 90) [deg]
-    base = 'jj' (str) is not a wall; legal: a Wall, e.g. JohnsonJackson(specularity, restitution) ...
+    base = 'jj' is of type str; legal: a Wall: NoSlipAdiabatic() or JohnsonJackson(specularity, restitution) ...
 
 A new public function inherits the rule by calling :func:`real`, :func:`positive`,
 :func:`array`, :func:`kind`, :func:`choice`, :func:`pair` on its arguments first. Legal
@@ -138,27 +138,28 @@ def array(name: str, value: npt.ArrayLike, *, allow_nan: bool = False) -> npt.ND
 
     ``allow_nan`` leaves NaN to the caller (which then names the row, as the table readers do).
     """
+    legal = "legal: a real number or an array of real numbers"
     if isinstance(value, (bool, np.bool_, str, bytes)) or value is None:
-        raise InputError(f"{name} must be a real number or an array of real numbers, got {_shown(value)}")
+        raise InputError(f"{name} = {_shown(value)} ({type(value).__name__}) is not a number; {legal}")
     try:
         arr = np.asarray(value)
-    except Exception as exc:  # ragged lists and the like
-        raise InputError(f"{name} must be a real number or an array of real numbers: {exc}") from None
-    if arr.dtype.kind not in "iuf":
+    except Exception:  # ragged lists and the like
         raise InputError(
-            f"{name} must be a real number or an array of real numbers, got dtype {arr.dtype} ({_shown(value)})"
-        )
+            f"{name} = {_shown(value)} is not an array of numbers (rows of unequal length?); {legal}"
+        ) from None
+    if arr.dtype.kind not in "iuf":
+        raise InputError(f"{name} = {_shown(value)} (dtype {arr.dtype}) is not real numbers; {legal}")
     arr = arr.astype(np.float64, copy=False)
     if not allow_nan and np.isnan(arr).any():
-        where = "" if arr.ndim == 0 else f" (element {tuple(int(i) for i in np.argwhere(np.isnan(arr))[0])})"
-        raise InputError(f"{name} must not be NaN{where}")
+        where = "" if arr.ndim == 0 else f" at index {tuple(int(i) for i in np.argwhere(np.isnan(arr))[0])}"
+        raise InputError(f"{name} = nan{where} is not a number; {legal}")
     return arr
 
 
 def kind(name: str, value: object, cls: type[T] | tuple[type, ...], legal: str) -> T:
-    """``value`` if it is an instance of ``cls``; else refused, naming what is legal."""
+    """``value`` if it is an instance of ``cls``; else refused: ``base = 'jj' is a str; legal: a Wall ...``."""
     if not isinstance(value, cls):
-        raise InputError(f"{name} = {_shown(value)} ({type(value).__name__}) is not {legal}")
+        raise InputError(f"{name} = {_shown(value)} is of type {type(value).__name__}; legal: {legal}")
     return value  # type: ignore[return-value]
 
 
@@ -166,9 +167,8 @@ def provides(name: str, value: object, attributes: Iterable[str], legal: str) ->
     """``value`` if it has every attribute in ``attributes`` (duck typing); else refused."""
     missing = [a for a in attributes if not hasattr(value, a)]
     if missing:
-        raise InputError(
-            f"{name} = {_shown(value)} ({type(value).__name__}) is not {legal} (it has no {', '.join(missing)})"
-        )
+        lacks = ", ".join(missing[:3]) + (", ..." if len(missing) > 3 else "")
+        raise InputError(f"{name} = {_shown(value)} is of type {type(value).__name__}, without {lacks}; legal: {legal}")
     return value
 
 
@@ -185,9 +185,9 @@ def pair(name: str, value: object, cls: type[T], legal: str) -> tuple[T, T]:
     if isinstance(value, cls):
         return value, value
     if not isinstance(value, (tuple, list)):
-        raise InputError(f"{name} = {_shown(value)} ({type(value).__name__}) is not {legal}")
+        raise InputError(f"{name} = {_shown(value)} is of type {type(value).__name__}; legal: {legal}")
     if len(value) != 2:
-        raise InputError(f"{name} has {len(value)} entries ({_shown(value)}); legal: {legal}")
+        raise InputError(f"{name} = {_shown(value)} has {len(value)} entries; legal: {legal}")
     for k, v in enumerate(value):
         kind(f"{name}[{k}]", v, cls, legal)
     return value[0], value[1]

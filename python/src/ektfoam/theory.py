@@ -139,12 +139,8 @@ def check_material(e_n: object, mu_p: object) -> tuple[float, float, float]:
     >>> check_material(0.7, 0.0)
     (0.7, 0.0, 0.7)
     """
-    en = _real_scalar("e_n", e_n)
-    mp = _real_scalar("mu_p", mu_p)
-    if not 0.0 < en <= 1.0:
-        raise ValueError(f"e_n = {en!r} is outside the legal range (0, 1] (normal restitution)")
-    if not (np.isfinite(mp) and mp >= 0.0):
-        raise ValueError(f"mu_p = {mp!r} is outside the legal range [0, inf) (interparticle friction, finite)")
+    en = checks.real("e_n", e_n, checks.Range(0.0, 1.0, lo_open=True), what="normal restitution")
+    mp = checks.real("mu_p", mu_p, checks.Range(0.0, np.inf), what="interparticle friction, finite")
     e = float(effective_restitution(en, mp))
     if not e > 0.0:
         raise ValueError(

@@ -87,8 +87,8 @@ def criterion(mu: npt.ArrayLike, n: npt.ArrayLike) -> FloatOrArray:
     >>> float(criterion(0.4, 0.0))
     0.16000000000000003
     """
-    m = np.asarray(mu, dtype=float)
-    nn = np.asarray(n, dtype=float)
+    m = checks.array("mu", mu)
+    nn = checks.array("n", n)
     return _scalar_out(np.asarray(4.0 * nn * nn - 4.0 * nn + m * m * (1.0 - 0.5 * nn) ** 2))
 
 
@@ -107,7 +107,7 @@ _CURVE = "a mu(I) curve with mu(I) and dmu_dlnI(I), e.g. ektfoam.EKT(e_n, mu_p)"
 def _ekt(name: str, model: object) -> EKT:
     from .model import EKT
 
-    return checks.kind(name, model, EKT, "an EKT model; legal: ektfoam.EKT(e_n, mu_p)")
+    return checks.kind(name, model, EKT, "an ektfoam.EKT(e_n, mu_p)")
 
 
 def well_posedness(curve: Any, I: npt.ArrayLike, *, side: str = "below") -> WellPosedness:
@@ -456,6 +456,14 @@ def regularisation(model: EKT, I_join: float | None = None, *, alpha: float | No
 # --------------------------------------------------------------------------------------
 
 
+def _mu_n(mu: object, n: object) -> tuple[float, float]:
+    """The base flow's (mu, n) of the short-wave analysis, checked: 0 <= mu < 1, 0 <= n <= 1."""
+    return (
+        checks.real("mu", mu, checks.Range(0.0, 1.0, hi_open=True), what="stress ratio of the base flow"),
+        checks.real("n", n, checks.Range(0.0, 1.0), what="I mu'/mu of the base flow"),
+    )
+
+
 def growth_factor(mu: float, n: float, s: np.ndarray | float) -> np.ndarray | float:
     """Dimensionless short-wave growth rate ``lambda(s) = sigma / (nu k^2)``.
 
@@ -481,8 +489,9 @@ def growth_factor(mu: float, n: float, s: np.ndarray | float) -> np.ndarray | fl
     >>> float(growth_factor(0.0, 1.0, 0.3))
     -1.0
     """
+    mu, n = _mu_n(mu, n)
     beta = mu * (1.0 - 0.5 * n)
-    s = np.asarray(s, dtype=float)
+    s = checks.array("s", s)
     out = -(n - beta * s + (1.0 - n) * s * s) / (1.0 - beta * s)
     return float(out) if out.ndim == 0 else out
 
@@ -522,10 +531,7 @@ def short_wave_growth(mu: float, n: float) -> tuple[float, float]:
     """
     from scipy.optimize import minimize_scalar
 
-    if not (0.0 <= mu < 1.0) or not math.isfinite(mu):
-        raise ValueError(f"mu = {mu!r}: the stress ratio must be in [0, 1)")
-    if not (0.0 <= n <= 1.0) or not math.isfinite(n):
-        raise ValueError(f"n = {n!r}: I mu'/mu must be in [0, 1]")
+    mu, n = _mu_n(mu, n)
     s = np.linspace(-1.0, 1.0, 4001)
     lam = np.asarray(growth_factor(mu, n, s))
     k = int(np.argmax(lam))
@@ -575,6 +581,7 @@ def second_order_estimate(mu: float, n: float) -> tuple[float, float, float]:
     """
     from scipy.optimize import minimize_scalar
 
+    mu, n = _mu_n(mu, n)
     beta = mu * (1.0 - 0.5 * n)
 
     def best(sv: float) -> float:
@@ -619,6 +626,11 @@ def bounds_table(e_n: float, mu_p_values: Sequence[float]) -> list[dict[str, flo
     """
     from .model import EKT
 
+    if isinstance(mu_p_values, (str, bytes)) or not isinstance(mu_p_values, Sequence):
+        raise checks.InputError(
+            f"mu_p_values = {mu_p_values!r} ({type(mu_p_values).__name__}) is not a sequence; "
+            "legal: a list of interparticle frictions, e.g. [0.0, 0.5]"
+        )
     rows = []
     for mp in mu_p_values:
         m = EKT(e_n, mp)

@@ -85,9 +85,9 @@ def test_limits_below_and_above_range(model, table8):
     assert table8.mu(1e-8 * (1 - 1e-12)) == pytest.approx(table8.mu(1e-8), rel=1e-12)
     assert table8.mu(1e6) == table8.mu(2.0)
     assert np.all(np.isfinite(table8.mu([0, 1e-300, 1e300, np.inf])))
-    with pytest.raises(ValueError, match="I must be"):
+    with pytest.raises(ValueError, match=r"I = -1.0 is outside the legal range \[0, inf\]"):
         table8.mu([-1.0])
-    with pytest.raises(ValueError, match="I must be"):
+    with pytest.raises(ValueError, match="I = nan at index .* is not a number; legal"):
         table8.mu([np.nan])
 
 

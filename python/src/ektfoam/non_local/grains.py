@@ -139,4 +139,4 @@ class Grains:
 
 def as_grains(value: object, name: str = "grains") -> Grains:
     """``value`` if it is a :class:`Grains`; else an InputError naming the argument (the non-local API's check)."""
-    return checks.kind(name, value, Grains, "a material; legal: Grains(e_n, mu_p[, d, rho_p])")
+    return checks.kind(name, value, Grains, "a material Grains(e_n, mu_p[, d, rho_p])")

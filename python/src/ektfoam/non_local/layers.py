@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -136,6 +137,7 @@ class Profile:
 
     @classmethod
     def from_json(cls, path: str | Path) -> Profile:
+        checks.kind("path", path, (str, os.PathLike), "a path to a profile.json (str or os.PathLike)")
         data = json.loads(Path(path).read_text())
         arrays = {k: np.asarray(data[k], dtype=float) for k in cls._ARRAYS}
         return cls(**arrays, params=data["params"], diagnostics=data.get("diagnostics", {}))
@@ -591,7 +593,10 @@ def couette(
     if walls is None:
         walls = JohnsonJackson(1.0, grains.e_n)
     lower, upper = checks.pair(
-        "walls", walls, Wall, "a Wall or a pair (lower, upper) of Walls, e.g. JohnsonJackson(specularity, restitution)"
+        "walls",
+        walls,
+        Wall,
+        "a Wall, or a pair (lower, upper) of Walls such as JohnsonJackson(specularity, restitution)",
     )
     lower, upper = _resolve(lower, grains), _resolve(upper, grains)
     K, a, c1 = grains.K, grains.a, grains.c1

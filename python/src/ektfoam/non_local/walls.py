@@ -143,27 +143,33 @@ class JohnsonJackson(Wall):
             checks.real(key, value, WALL_RANGES[key], what=_MEANING[key])
 
     def _nm(self, nu_s: float) -> float:
-        return nu_s if self.nu_max is None else float(self.nu_max)
+        return checks.real("nu_s", nu_s) if self.nu_max is None else float(self.nu_max)
+
+    def _resolved(self) -> float:
+        if self.nu_max is None:
+            raise checks.InputError(
+                f"nu_max = None on {self!r} (the material's nu_s, not known to the wall); "
+                "legal: a resolved wall, with_nu_max(nu_s) first"
+            )
+        return float(self.nu_max)
 
     def with_nu_max(self, nu_s: float) -> JohnsonJackson:
         """This wall with ``nu_max`` resolved (the material's nu_s when not given)."""
         return JohnsonJackson(self.specularity, self.restitution, self._nm(nu_s))
 
     def slip_factor(self, nu: float, mu: float, c1: float) -> float:
-        assert self.nu_max is not None, "resolve nu_max with with_nu_max(nu_s) first"
-        return 6.0 * mu * c1 * nu * self.nu_max / (_PI_SQRT3 * self.specularity)
+        return 6.0 * mu * c1 * nu * self._resolved() / (_PI_SQRT3 * self.specularity)
 
     def flux_factor(self, nu: float, mu: float, c1: float) -> float:
-        assert self.nu_max is not None, "resolve nu_max with with_nu_max(nu_s) first"
-        nm = self.nu_max
+        nm = self._resolved()
         production = 6.0 * mu * mu * c1 * nu * nm / (_PI_SQRT3 * self.specularity)
         dissipation = _PI_SQRT3 * (1.0 - self.restitution**2) / (4.0 * c1 * nu * nm)
         return production - dissipation
 
     def sink_threshold_mu(self, nu: float, c1: float) -> float:
         """Stress ratio below which this wall drains energy at volume fraction nu: ``B_w(nu, mu) < 0``."""
-        assert self.nu_max is not None, "resolve nu_max with with_nu_max(nu_s) first"
-        return math.pi * math.sqrt(self.specularity * (1.0 - self.restitution**2) / 8.0) / (c1 * nu * self.nu_max)
+        nm = self._resolved()
+        return math.pi * math.sqrt(self.specularity * (1.0 - self.restitution**2) / 8.0) / (c1 * nu * nm)
 
     def describe(self) -> str:
         out = f"jj:specularity={self.specularity:g},restitution={self.restitution:g}"
@@ -202,7 +208,7 @@ def parse_wall(text: str) -> Wall:
     """
     form = WALL_FORM
     if not isinstance(text, str):
-        raise checks.InputError(f"base = {text!r} ({type(text).__name__}) is not a wall; legal: {form}")
+        raise checks.InputError(f"base = {text!r} is of type {type(text).__name__}; legal: {form}")
     t = text.strip()
     if t == "noslip":
         return NoSlipAdiabatic()
@@ -245,7 +251,7 @@ def as_wall(value: object, name: str = "base") -> Wall:
     A string is refused with the hint to parse it (``parse_wall``): the API takes wall objects,
     the command line their text form.
     """
-    legal = "a wall; legal: NoSlipAdiabatic() or JohnsonJackson(specularity, restitution[, nu_max])"
+    legal = "a Wall: NoSlipAdiabatic() or JohnsonJackson(specularity, restitution[, nu_max])"
     if isinstance(value, str):
-        legal += f", or parse_wall({value!r}) for the command-line form {WALL_FORM}"
+        legal += f"; parse_wall(text) turns the command-line form {WALL_FORM} into one"
     return checks.kind(name, value, Wall, legal)

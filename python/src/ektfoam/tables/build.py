@@ -166,7 +166,7 @@ def build_ekt_table(
         "model",
         model,
         ("mu", "dmu_dlnI", "volume_fraction", "dalpha_dlnI", "I_freeze", "I_dense", "e_n", "mu_p", "nu_s", "mu_s"),
-        "an EKT model; legal: ektfoam.EKT(e_n, mu_p)",
+        "an ektfoam.EKT(e_n, mu_p)",
     )
     _check_range(I_min, I_max, tolerance)
     exact = Exact(model.mu, model.dmu_dlnI, model.volume_fraction, model.dalpha_dlnI)

@@ -94,8 +94,8 @@ def render(table: Table, object_name: str = "ektTable") -> str:
 
 def write_table(table: Table, path: str | os.PathLike[str]) -> None:
     """Write ``table`` to ``path`` atomically (temporary file, then rename)."""
-    checks.kind("table", table, Table, "a Table; legal: the result of build_ekt_table or build_user_table")
-    checks.kind("path", path, (str, os.PathLike), "a file path")
+    checks.kind("table", table, Table, "a Table, as build_ekt_table or build_user_table return it")
+    checks.kind("path", path, (str, os.PathLike), "a file path (str or os.PathLike)")
     path = Path(path)
     text = render(table, object_name=path.name)
     with staged_file(path) as tmp:  # an OS error names path, not the temporary
@@ -130,7 +130,7 @@ def read_table(path: str | os.PathLike[str], *, expect: Mapping[str, float] | No
     """
     from foamlib import FoamFile
 
-    checks.kind("path", path, (str, os.PathLike), "a file path")
+    checks.kind("path", path, (str, os.PathLike), "a file path (str or os.PathLike)")
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such table file")

@@ -12,6 +12,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .. import checks
+
 #: Revision of the file layout; the C++ reader refuses any other.
 FORMAT_REVISION = 1
 
@@ -160,9 +162,11 @@ class Table:
 
     # -- evaluation ----------------------------------------------------------
     def _evaluate(self, I: ArrayLike, which: str) -> NDArray[np.float64]:
-        I = np.asarray(I, dtype=float)
-        if np.any(np.isnan(I)) or np.any(I < 0):
-            raise ValueError("I must be >= 0 and not NaN")
+        I = checks.array("I", I)
+        if np.any(I < 0):
+            raise checks.InputError(
+                f"I = {float(I[I < 0].flat[0])!r} is outside the legal range [0, inf] (inertial number)"
+            )
         shape = I.shape
         I = I.ravel()
         out = np.empty_like(I)

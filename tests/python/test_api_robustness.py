@@ -178,6 +178,24 @@ def test_a_base_that_feeds_energy_is_named():
     assert f"theta_2 = {nl.theta_2(G, FEEDS):.4g} deg" in text, text
 
 
+def test_a_singular_system_is_said_in_words():
+    prof = nl.incline(G, 25.0, 10 * G.d, JJ)
+    prof.p = np.zeros_like(prof.p)  # a guess without weight: the collocation system is singular
+    with pytest.raises(nl.NoSteadyFlow) as err:
+        nl.incline(G, 25.0, 10 * G.d, JJ, guess=prof)
+    text = _one_line(str(err.value))
+    assert err.value.reason == "singular" and "(10 d)" in text and "collocation system became singular" in text, text
+
+
+def test_a_guess_that_does_not_flow_is_refused():
+    prof = nl.incline(G, 25.0, 10 * G.d, JJ)
+    prof.T = np.where(prof.y > 0.5 * prof.y[-1], 0.0, prof.T)
+    with pytest.raises(InputError) as err:
+        nl.incline(G, 25.0, 10 * G.d, JJ, guess=prof)
+    text = _one_line(str(err.value))
+    assert text.startswith("guess = ") and f"{int(np.sum(prof.T <= 0))} of {prof.T.size}" in text and "legal" in text
+
+
 @pytest.mark.parametrize("call,where", [
     (lambda: nl.incline(G, 25.0, 10 * G.d, JJ, max_nodes=200), "(10 d)"),
     (lambda: nl.incline(G, 25.0, 30 * G.d, nl.NoSlipAdiabatic(), max_nodes=200), "(30 d)"),

@@ -371,6 +371,11 @@ def incline(
     max_nodes = checks.integer("max_nodes", max_nodes, 1)
     if guess is not None:
         checks.kind("guess", guess, Profile, "a Profile (a nearby solution) or None")
+        if not (np.all(np.isfinite(guess.T)) and np.all(guess.T > 0.0)):
+            raise InputError(
+                f"guess = a Profile with T <= 0 or not finite at {int(np.sum(~(guess.T > 0.0)))} of {guess.T.size} "
+                "points; legal: a flowing solution (T > 0 everywhere) or None"
+            )
     if density == "variable" and rho is not None:
         raise InputError(
             f"rho = {rho!r} is not used with density = 'variable', where the momentum balance carries the "

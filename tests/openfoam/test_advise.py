@@ -268,10 +268,13 @@ def test_advise_refuses_a_tolerance_the_study_lacks(plane_shear_result):
 
 def test_advise_column_collapse_at_rest_counts_the_cap(collapse_result):
     """At the end the heap is at rest and advise says how much of it the cap holds (issue 22
-    noted that it said "0 cells at rest (I = 0)" about a static heap). Under the projection the
-    corrector's 1e-6 m/s leave strain rates of ~1e-4 1/s, so most static cells sit just below the
-    cap (21 % at it, 12 cells, measured), where the predictor-free scheme had 78 %."""
+    noted that it said "0 cells at rest (I = 0)" about a static heap). The tutorial's law has the
+    well-posed low-I branch (BarkerGray), whose viscosity mu p/(rho gammaDot) stays below the cap
+    at the ~1e-4 1/s the projection leaves in a static heap: the branch, not the cap, holds it
+    (0-0.5 % of the granular cells at the cap at 16-24 cells, measured; 21 % without the branch,
+    78 % under the predictor-free scheme). The count itself is tested where every cell is capped
+    (test_advise_counts_cap_cells)."""
     a = advise(collapse_result)
     assert a.regularisation["kind"] == "cap"
-    assert 0.05 * a.granular_cells < a.regularisation["cells_at_cap"] < a.granular_cells
+    assert 0 <= a.regularisation["cells_at_cap"] < 0.05 * a.granular_cells
     assert f"{a.regularisation['cells_at_cap']} held static at the cap" in format_advice(a)

@@ -23,12 +23,14 @@ deposits). The built-in variants (``--variants``, default all but ``outer``):
 ``freeCo0.5``        predictorFree with maxCo and maxAlphaCo 0.5
 ``freeJFP``          predictorFree with law JopForterrePouliquen at Lagree et al.'s (0.32, 0.6, 0.4)
 ``cure``             the tutorial as it is: granularInterFoam's projection (momentumPredictor
-                     yes, one correction), nuMax 1000, maxCo 0.1
+                     yes, one correction), nuMax 1000, maxCo 0.1, lowIRegularisation BarkerGray
 ``Co0.5``            the cure with maxCo and maxAlphaCo 0.5
+``Co0.025``          the cure with maxCo and maxAlphaCo 0.025
 ``nuMax1e4``         the cure with nuMax 1e4 (the cap one order of magnitude up)
-``BarkerGray``       the cure with lowIRegularisation BarkerGray
+``illPosed``         the cure with lowIRegularisation none (the law's own ill-posed low-I branch)
 ``mixture``          the cure with interface mixture (interFoam's own viscosity mixture)
 ``JFP``              the cure with law JopForterrePouliquen at Lagree et al.'s (0.32, 0.6, 0.4)
+``JFPillPosed``      JFP with lowIRegularisation none
 ``outer``            predictorFree with momentumPredictor yes, nuMax 10, 20 outer correctors
                      with residual control, p_rgh relaxed 0.3, U 0.7 (about 20 x the cost)
 ===================  =========================================================================
@@ -64,7 +66,8 @@ _CD = "system/controlDict"
 _OLD_TOLERANCE = {"solvers/p_rgh/tolerance": 1e-7, 'solvers/"pcorr.*"/tolerance': 1e-5}
 _OLD_STEP = {"maxCo": 0.5, "maxAlphaCo": 0.5}
 #: the first cure of issue 22: interFoam without the momentum predictor, its three correctors
-#: carrying the viscous coupling, p_rgh to 1e-12, Co 0.05 (the diagnosis variants build on it)
+#: carrying the viscous coupling, p_rgh to 1e-12, Co 0.05, the law without the well-posed branch
+#: (the diagnosis variants build on it; the branch came with the mesh study of the second cure)
 _FREE_FS = {
     "PIMPLE/momentumPredictor": False,
     "PIMPLE/pressureCorrection": "diagonal",
@@ -72,14 +75,12 @@ _FREE_FS = {
     "solvers/p_rgh/tolerance": 1e-12,
 }
 _FREE_CD = {"application": "interFoam", "maxCo": 0.05, "maxAlphaCo": 0.05}
+_ILL_POSED = {f"{_COEFFS}/lowIRegularisation": "none"}
 
 
 def _free(fs: dict[str, Any] | None = None, cd: dict[str, Any] | None = None, tp: dict[str, Any] | None = None):
     """The predictor-free settings with some entries changed."""
-    out: dict[str, dict[str, Any]] = {_FS: {**_FREE_FS, **(fs or {})}, _CD: {**_FREE_CD, **(cd or {})}}
-    if tp:
-        out[_TP] = tp
-    return out
+    return {_FS: {**_FREE_FS, **(fs or {})}, _CD: {**_FREE_CD, **(cd or {})}, _TP: {**_ILL_POSED, **(tp or {})}}
 
 
 _JFP = {
@@ -100,10 +101,12 @@ VARIANTS: dict[str, dict[str, dict[str, Any]]] = {
     "freeJFP": _free(tp=_JFP),
     "cure": {},
     "Co0.5": {_CD: _OLD_STEP},
+    "Co0.025": {_CD: {"maxCo": 0.025, "maxAlphaCo": 0.025}},
     "nuMax1e4": {_TP: {f"{_COEFFS}/nuMax": 1e4}},
-    "BarkerGray": {_TP: {f"{_COEFFS}/lowIRegularisation": "BarkerGray"}},
+    "illPosed": {_TP: _ILL_POSED},
     "mixture": {_TP: {f"{_COEFFS}/interface": "mixture"}},
     "JFP": {_TP: _JFP},
+    "JFPillPosed": {_TP: {**_JFP, **_ILL_POSED}},
     "outer": _free(
         {
             "PIMPLE/momentumPredictor": True,
@@ -118,7 +121,7 @@ VARIANTS: dict[str, dict[str, dict[str, Any]]] = {
     ),
 }
 #: the JFP variant's law has no e_n, mu_p: they are removed from the coefficients
-_REMOVE = {v: {_TP: [f"{_COEFFS}/e_n", f"{_COEFFS}/mu_p"]} for v in ("JFP", "freeJFP")}
+_REMOVE = {v: {_TP: [f"{_COEFFS}/e_n", f"{_COEFFS}/mu_p"]} for v in ("JFP", "JFPillPosed", "freeJFP")}
 
 
 @dataclass

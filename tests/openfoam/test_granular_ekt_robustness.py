@@ -11,6 +11,13 @@ Issue 13 asks for static zones without a NaN and for refusals with a message; is
   ends without a signal or NaN (steady, or at the end of a short run on 256 cells);
 - the tutorials refined 4x (256 cells) at their own maximum step run from rest (both models);
 - granularEKT as the granular phase of interFoam is refused at read time (single-phase only).
+
+Round 3 (issue 25), on 8 cells: a Theta with NaN, Inf, negative or >= c^2 values (cells, a
+fixedValue wall, a restart time) refused with the field, the counts and the values, trapping on
+or off; every granularMuICoeffs keyword granularEKT would read and not apply refused with the
+reason and the legal set (and Theta a field of its own, conduction on/off); writeFields
+(I pressure) computed; cells at pMin counted; the Johnson-Jackson conditions refuse entries they
+do not apply and a wall with two specularities or nu_max, and write back every entry.
 """
 from __future__ import annotations
 

@@ -11,6 +11,11 @@ trying about 160 of them, each tested with inputs of its own.
   of the granular region is floored); bulk density above the grain density refused;
 - messages in the user's terms: a table path that is a folder, a bare-word writeFields, a
   number the reader turned into 0.
+
+Round 3 (issue 25), at the end: JopForterrePouliquen with mu_inf total up to I = 1e300 (exact
+rational reference), every regularisation at huge strain rates and stresses, mu_inf outside
+[0, 1] refused, a bulk density below 1 kg/m3 with a kinematic pressure, word entries given a
+number or a list (the granularEKT runs are in test_granular_ekt_robustness.py).
 """
 from __future__ import annotations
 

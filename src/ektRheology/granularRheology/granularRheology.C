@@ -585,13 +585,13 @@ void Foam::granularRheology::evaluate
     const scalar rRho = 1/rho_;
     for (label i = 0; i < n; ++i)
     {
-        // mu > 1 only for a law whose mu grows without bound
-        // (JopForterrePouliquen with mu_inf, mu ~ mu_inf I): the stress held
-        // at the largest double there, not overflowed (SIGFPE)
+        // (mu p_Pa)/rho as always (bit for bit), held at the largest double
+        // where it would overflow (SIGFPE): mu > 1 only for a law whose mu
+        // grows without bound (JopForterrePouliquen with mu_inf, mu ~ mu_inf
+        // I), 1/rho > 1 only for rho < 1 kg/m3
         const scalar m = max(mu[i], muRest_);
-        const scalar s =
-            (rRho <= 1 || pPa[i] <= big/rRho) ? pPa[i]*rRho : big;
-        nu[i] = (m <= 1 || s <= big/m) ? m*s : big;
+        const scalar mp = (m <= 1 || pPa[i] <= big/m) ? m*pPa[i] : big;
+        nu[i] = (rRho <= 1 || mp <= big/rRho) ? mp*rRho : big;
     }
     if (phaseAlpha)
     {

@@ -132,12 +132,16 @@ void Foam::muILaws::JopForterrePouliquen::evaluate
         undefined("the correlation length L(I)");
     }
 
-    // The form of mu(I) above: finite up to the largest double
+    // The forms of mu(I) above: finite up to the largest double
     const scalar dmu = mu2_ - muS_;
     const scalar mI = muInf_;
     forAll(I, i)
     {
-        mu[i] = muS_ + (dmu + mI*I[i])*(I[i]/(I[i] + I0_));
+        const scalar Ii = I[i];
+        mu[i] =
+            (Ii < 1e150)
+          ? muS_ + (dmu + mI*Ii)*Ii/(Ii + I0_)
+          : muS_ + (dmu + mI*Ii)*(Ii/(Ii + I0_));
     }
 }
 

@@ -146,21 +146,30 @@ public:
             return muS_;
         }
 
-        //- mu = mu_s + (mu_2 - mu_s + mu_inf I) r, r = I/(I + I_0) in
-        //- [0, 1]: no product larger than mu_inf I <= I (mu_inf <= 1), so
-        //- finite for every I up to the largest double (the kernel's
-        //- I -> inf), where the form (.. + mu_inf I) I/(I + I_0) overflowed
-        //- above I ~ 1e154
+        //- mu = mu_s + (mu_2 - mu_s + mu_inf I) I/(I + I_0), written above
+        //- I = 1e150 (where (..) I would overflow, SIGFPE) as
+        //- mu_s + (mu_2 - mu_s + mu_inf I) r, r = I/(I + I_0) in [0, 1]: no
+        //- product larger than mu_inf I <= I (mu_inf <= 1), so finite for
+        //- every I up to the largest double (the kernel's I -> inf); below,
+        //- the form as always (bit for bit)
         virtual scalar mu(const scalar I) const
         {
-            return muS_ + ((mu2_ - muS_) + muInf_*I)*(I/(I + I0_));
+            return
+                (I < 1e150)
+              ? muS_ + ((mu2_ - muS_) + muInf_*I)*I/(I + I0_)
+              : muS_ + ((mu2_ - muS_) + muInf_*I)*(I/(I + I0_));
         }
 
-        //- r ((mu_2 - mu_s)(1 - r) + mu_inf (I + I_0 r)), the same
-        //- derivative without I^2 or I^3
+        //- The derivative; above I = 1e100 (where I^3 would overflow) as
+        //- r ((mu_2 - mu_s)(1 - r) + mu_inf (I + I_0 r))
         virtual scalar dmudlnI(const scalar I) const
         {
             const scalar den = I + I0_;
+            if (I < 1e100)
+            {
+                return
+                    I*((mu2_ - muS_)*I0_ + muInf_*I*(I + 2*I0_))/(den*den);
+            }
             const scalar r = I/den;
             return r*((mu2_ - muS_)*(I0_/den) + muInf_*(I + I0_*r));
         }

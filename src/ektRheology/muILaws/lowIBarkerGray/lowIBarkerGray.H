@@ -270,15 +270,14 @@ public:
 
         //- The criterion of Barker et al. (2015):
         //- C = 4 n^2 - 4 n + mu^2 (1 - n/2)^2, ill-posed where C > 0;
-        //- the square held at 1e300 (ill-posed) where mu (1 - n/2) > 1e150
-        //- (a mu growing without bound, JopForterrePouliquen with mu_inf at
-        //- huge I), so that C is finite for every finite mu
+        //- held at 1e300 (ill-posed) where |mu| >= 1e150 (a mu growing
+        //- without bound, JopForterrePouliquen with mu_inf at huge I) and
+        //- mu^2 would overflow, so that C is finite for every finite mu
         static scalar criterion(const scalar mu, const scalar n)
         {
-            const scalar a = mu*(1 - 0.5*n);
             return
-                (std::abs(a) < 1e150)
-              ? 4*n*n - 4*n + a*a
+                (std::abs(mu) < 1e150)
+              ? 4*n*n - 4*n + mu*mu*(1 - 0.5*n)*(1 - 0.5*n)
               : 1e300;
         }
 

@@ -81,14 +81,21 @@ void Foam::granularRegularisations::Papanastasiou::nu
     // tau m factor held at the largest double (a stress near it, e.g. the
     // high-I term of JopForterrePouliquen at huge I, with m > 1)
     const scalar big = std::numeric_limits<scalar>::max();
-    const scalar gSafe = (m_ > 1) ? big/m_ : big;
+    const scalar safe = (m_ > 1) ? big/m_ : big;
     forAll(tau, i)
     {
         const scalar g = gammaDot[i];
-        const scalar z = (g <= gSafe) ? m_*g : big;
+        const scalar z = (g <= safe) ? m_*g : big;
         const scalar factor = (z > 1e-8) ? -std::expm1(-z)/z : 1 - 0.5*z;
-        const scalar mf = m_*factor;
-        nu[i] = (mf <= 1 || tau[i] <= big/mf) ? tau[i]*mf : big;
+        if (tau[i] <= safe)
+        {
+            nu[i] = tau[i]*m_*factor;       // as always, bit for bit
+        }
+        else
+        {
+            const scalar mf = m_*factor;    // ~ 1/gammaDot where z is large
+            nu[i] = (mf <= 1 || tau[i] <= big/mf) ? tau[i]*mf : big;
+        }
     }
 }
 

@@ -110,9 +110,9 @@ def test_validation_fails_for_another_aspect_ratio(collapsed, tmp_path):
 def test_bad_aspect_ratio_stops_allrun(openfoam, tmp_path):
     case = clone_case(TUTORIAL, tmp_path / "bad")
     proc = subprocess.run(["./Allrun", "-aspect", "-1"], cwd=case, capture_output=True, text=True, timeout=60)
-    assert proc.returncode != 0
-    assert "need a > 0" in proc.stderr
-    assert not (case / "log.granularInterFoam").exists()
+    assert proc.returncode == 1
+    assert "aspectRatio = -1 (-aspect): must be > 0" in proc.stderr
+    assert not any(case.glob("log.*"))  # refused before Allclean, blockMesh or the solver
 
 
 # --- analysis without OpenFOAM ------------------------------------------------------------

@@ -87,6 +87,7 @@ REFUSED = [
     ("columnCollapse", {COLUMN: {"airHeight": 0}}, [], ["airHeight = 0 (constant/columnParameters)"]),
     ("columnCollapse", {COLUMN: {"L0": -0.05}}, [], ["L0 = -0.05 (constant/columnParameters)", "must be > 0 [m]"]),
     ("columnCollapse", {COLUMN: {"writeInterval": 100}}, [], ["writeInterval = 100 (constant/columnParameters)"]),
+    ("columnCollapse", {COLUMN: {"endTime": -1}}, [], ["endTime = -1 (constant/columnParameters)", "must be >= 0"]),
     # sidewallChute: the options, constant/chute, the material's file
     ("sidewallChute", {}, ["-angle", "40"],
      ["theta = 40 (-angle)", "20.9 < theta < 32.76 [deg]", "constant/materials/JopForterrePouliquen"]),
@@ -222,6 +223,7 @@ ACCEPTED = [
     ("columnCollapse3D", {}, ["-aspect", "3", "-cells", "2"]),
     ("columnCollapse", {}, []),
     ("columnCollapse", {}, ["-aspect", "0.5", "-cells", "8"]),
+    ("columnCollapse", {COLUMN: {"endTime": 0}}, []),           # prepare only (studies.extremes)
     ("sidewallChute", {}, []),
     ("sidewallChute", {}, ["-material", "EKT", "-angle", "31", "-gap", "0.0053", "-mesh", "4"]),
     ("nonLocal/inclinedPlane", {}, ["-angle", "28", "-depth", "2", "-cells", "8"]),

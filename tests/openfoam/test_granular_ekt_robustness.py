@@ -10,7 +10,8 @@ Issue 13 asks for static zones without a NaN and for refusals with a message; is
   solver is refused at read time with the symmetric one to write; with PCG/DIC every setting
   ends without a signal or NaN (steady, or at the end of a short run on 256 cells);
 - the tutorials refined 4x (256 cells) at their own maximum step run from rest (both models);
-- granularEKT as the granular phase of interFoam is refused at read time (single-phase only).
+- granularEKT as the granular phase of interFoam without 0/Theta says what to write (the phase's
+  model itself: tests/openfoam/test_granular_ekt_interfoam.py).
 
 Round 3 (issue 25), on 8 cells: a Theta with NaN, Inf, negative or >= c^2 values (cells, a
 fixedValue wall, a restart time) refused with the field, the counts and the values, trapping on
@@ -204,7 +205,7 @@ def test_refined_mesh_runs_at_the_tutorial_step(openfoam, tmp_path, model):
     assert 0 < U[-1, 0] < 1.1
 
 
-def test_interfoam_granular_phase_is_refused(openfoam, tmp_path):
+def test_interfoam_granular_phase_without_theta_says_what_to_write(openfoam, tmp_path):
     import shutil
 
     src = REPO / "tutorials" / "inclinedPlane" / "interFoam"
@@ -221,7 +222,8 @@ def test_interfoam_granular_phase_is_refused(openfoam, tmp_path):
     out = proc.stdout + proc.stderr + log
     assert proc.returncode > 0
     assert SIGNAL not in out
-    assert "single-phase only" in out and "granularMuI" in out, out[-3000:]
+    assert "cannot read the granular temperature field 'Theta'" in out, out[-3000:]
+    assert "Write 0/Theta" in out
 
 
 # --- Robustness, round 3 (issue 25): fields, keywords and wall conditions of granularEKT --------
@@ -385,7 +387,7 @@ KEYWORDS = [
      ["Keyword(s) (nuMax) of granularMuICoeffs would be read and not applied", "'nuMax': a keyword of regularisation cap"]),
     ("EKTtable tolerance", [(LAW, "    law EKTtable; tolerance 1e-6; I_max 100;")],
      ["(I_max tolerance)", "'tolerance': the table of law EKTtable"]),
-    ("interface", [(REG, REG + "\n    interface mixture;")], ["'interface': interFoam's interface treatment"]),
+    ("interface", [(REG, REG + "\n    interface mixture;")], ["'interface': the interface treatment of a phase of interFoam: here there is no phase"]),
     ("law JopForterrePouliquen", [(LAW, "    law JopForterrePouliquen; mu_s 0.3; mu_2 0.6; I_0 0.3;")],
      ["Entry 'law' = JopForterrePouliquen is not legal for transportModel granularEKT",
       "legal law for granularEKT is one of (EKTdirect EKTtable)"]),

@@ -309,7 +309,10 @@ def mean_velocity_history(log: str | Path, field_name: str = "U") -> tuple[np.nd
     log = Path(log)
     if not log.is_file():
         raise FileNotFoundError(f"{log}: no solver log")
-    mean_u = LogLine(rf"^\s*volAverage\(\S*\) of {field_name} = \((%f%) (%f%) (%f%)\)", ("x", "y", "z"))
+    # volAverage (pimpleFoam) or weightedVolAverage by the phase fraction (interFoam layers)
+    mean_u = LogLine(
+        rf"^\s*(?:weightedVolAverage|volAverage)\(\S*\) of {field_name} = \((%f%) (%f%) (%f%)\)", ("x", "y", "z")
+    )
     analyzer = analyse_log(log, lines={"meanU": mean_u})
     lines = analyzer.getAnalyzer("meanU").lines
     t = np.asarray(lines.getTimes(), float)

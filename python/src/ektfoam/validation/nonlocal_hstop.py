@@ -1,8 +1,8 @@
 """Validation of ``tutorials/nonLocal/hstop``: layers below and above h_stop(theta).
 
 Each run folder ``run_<theta>_<fraction>`` (written by the tutorial's Allrun) is a granularEKT
-column of depth ``fraction * h_stop(theta)``; its ``constant/slope`` records theta, h_stop and
-the fraction. Per angle, with the thin (fraction < 1) and thick (fraction > 1) runs:
+column (pimpleFoam, or with ``-air`` the granular phase of granularInterFoam under air) of depth
+``fraction * h_stop(theta)``; its ``constant/slope`` records theta, h_stop and the fraction. Per angle, with the thin (fraction < 1) and thick (fraction > 1) runs:
 
 - ``creepFraction``: the thin layer's final mean velocity over the thick layer's (it stops, down
   to the creep of the Theta floor);
@@ -20,6 +20,7 @@ from typing import Any
 from ..cases.read import as_float, dictionary
 from .inclined_plane import mean_velocity_history
 from .nonlocal_incline import base_wall
+from .nonlocal_profiles import granular_phase
 from .report import Check
 from .spec import tolerances
 
@@ -37,6 +38,14 @@ def _runs(case: Path) -> dict[float, dict[float, Path]]:
     return out
 
 
+def _solver_log(run: Path) -> Path:
+    """The solver log of a run: pimpleFoam's, or granularInterFoam's (the layers under air)."""
+    for name in ("log.pimpleFoam", "log.granularInterFoam"):
+        if (run / name).is_file():
+            return run / name
+    raise FileNotFoundError(f"{run}: no log.pimpleFoam or log.granularInterFoam; run ./Allrun")
+
+
 def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
     from ..non_local import Grains, hstop_linear, incline
 
@@ -49,7 +58,11 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
         if not thin or not thick:
             raise ValueError(f"{case}: theta {theta:g} needs one run below and one above h_stop")
         fthin, fthick = max(thin), min(thick)
-        co = dict(dictionary(runs[fthick] / "constant" / "transportProperties")["granularMuICoeffs"])
+        transport = dictionary(runs[fthick] / "constant" / "transportProperties")
+        phase = granular_phase(transport)
+        model = dict(transport[phase]) if phase else transport
+        co = dict(model["granularMuICoeffs"])
+        rho = as_float(co["rho"] if "rho" in co else model["rho"], "rho")
         grains = Grains(as_float(co["e_n"]), as_float(co["mu_p"]), as_float(co["d"]), as_float(co["rho_p"]))
         base = base_wall(runs[fthick], "0")
         hs = hstop_linear(grains, theta, base).h_stop
@@ -64,8 +77,8 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
                 note="Allrun's h_stop (ektfoam hstop prints 6 digits) = hstop_linear",
             )
         )
-        t0, u0 = mean_velocity_history(runs[fthin] / "log.pimpleFoam")
-        t1, u1 = mean_velocity_history(runs[fthick] / "log.pimpleFoam")
+        t0, u0 = mean_velocity_history(_solver_log(runs[fthin]))
+        t1, u1 = mean_velocity_history(_solver_log(runs[fthick]))
         histories.append((theta, fthin, t0, u0, fthick, t1, u1))
         checks.append(
             Check(
@@ -77,7 +90,7 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
                 note="the thin layer stops (creep of the Theta floor)",
             )
         )
-        ref = incline(grains, theta, fthick * hs, base, density="constant", rho=as_float(co["rho"])).u_mean
+        ref = incline(grains, theta, fthick * hs, base, density="constant", rho=rho).u_mean
         r = float(u1[-1] / ref)
         checks.append(
             Check(

@@ -20,7 +20,7 @@ import numpy.typing as npt
 
 from ..cases.read import as_float, cell_centres, dictionary, latest_time, mesh_points, scalar_field, vector_field
 
-__all__ = ["Column", "read_column", "wall_of", "rms_errors", "plot_profiles"]
+__all__ = ["Column", "granular_phase", "read_column", "wall_of", "rms_errors", "plot_profiles"]
 
 Array = npt.NDArray[np.float64]
 
@@ -61,8 +61,31 @@ class Column:
         return Grains(self.e_n, self.mu_p, self.d, self.rho_p)
 
 
+def granular_phase(transport: Any) -> str | None:
+    """The phase of a two-phase case whose transportModel is granularEKT, or None (one phase).
+
+    Raises
+    ------
+    ValueError
+        ``phases`` lists no granularEKT phase.
+    """
+    if "phases" not in transport:
+        return None
+    phases = [str(p) for p in transport["phases"]]
+    for phase in phases:
+        sub = transport.get(phase)
+        if isinstance(sub, dict) and str(sub.get("transportModel")) == "granularEKT":
+            return phase
+    raise ValueError(f"no phase of {phases} has transportModel granularEKT")
+
+
 def read_column(case: str | Path, kind: str, time: str | None = None) -> Column:
     """The column of ``case`` at ``time`` (default: the latest written time).
+
+    One phase (pimpleFoam): every cell, ``h`` the extent of the mesh. In a phase of interFoam
+    (transportProperties lists ``phases``): the cells with ``alpha.<phase> > 0.5``, ``h`` the
+    depth of the phase, sum(alpha dy) over the column, and ``p`` divided by the bulk density
+    (interFoam's pressure is in Pa; the Column's is kinematic).
 
     Raises
     ------
@@ -73,9 +96,15 @@ def read_column(case: str | Path, kind: str, time: str | None = None) -> Column:
     """
     case = Path(case)
     transport = dictionary(case / "constant" / "transportProperties")
-    if str(transport.get("transportModel")) != "granularEKT":
+    try:
+        phase = granular_phase(transport)
+    except ValueError as exc:
+        raise ValueError(f"{case}: {exc}; kind {kind} needs transportModel granularEKT") from None
+    model = dict(transport[phase]) if phase else transport
+    if str(model.get("transportModel")) != "granularEKT":
         raise ValueError(f"{case}: transportModel must be granularEKT for kind {kind}")
-    co = dict(transport["granularMuICoeffs"])
+    co = dict(model["granularMuICoeffs"])
+    rho = as_float(co["rho"] if "rho" in co else model["rho"], "rho")
     time = time or latest_time(case)
     if float(time) <= 0:
         raise FileNotFoundError(f"{case}: no result time directory; run the solver")
@@ -84,19 +113,28 @@ def read_column(case: str | Path, kind: str, time: str | None = None) -> Column:
     C = cell_centres(case, "0" if (case / "0" / "C").is_file() else time)
     n = C.shape[1]
     order = np.argsort(C[1])
+    p = scalar_field(case, time, "p", n)[order]
+    h = y1 - y0
+    if phase:
+        alpha = scalar_field(case, time, f"alpha.{phase}", n)[order]
+        y_sorted = C[1][order]
+        edges = np.concatenate(([y0], 0.5 * (y_sorted[1:] + y_sorted[:-1]), [y1]))
+        h = float(np.sum(alpha * np.diff(edges)))
+        order = order[alpha > 0.5]
+        p = p[alpha > 0.5] / rho
     return Column(
         case=case,
         time=time,
         y=C[1][order] - y0,
-        h=y1 - y0,
+        h=h,
         u=vector_field(case, time, "U", n)[0][order],
         T=scalar_field(case, time, "Theta", n)[order],
         nu=scalar_field(case, time, "nuEKT", n)[order],
         mu=scalar_field(case, time, "muEKT", n)[order],
-        p=scalar_field(case, time, "p", n)[order],
+        p=p,
         d=as_float(co["d"], "d"),
         rho_p=as_float(co["rho_p"], "rho_p"),
-        rho=as_float(co["rho"], "rho"),
+        rho=rho,
         e_n=as_float(co["e_n"], "e_n"),
         mu_p=as_float(co["mu_p"], "mu_p"),
     )

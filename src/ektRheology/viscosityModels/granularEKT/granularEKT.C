@@ -42,6 +42,7 @@ License
 #include "JohnsonJacksonEKTThetaFvPatchScalarField.H"
 #include "OStringStream.H"
 #include "FlatOutput.H"
+#include "wallPolyPatch.H"
 
 #include <limits>
 
@@ -135,22 +136,10 @@ Foam::viscosityModels::granularEKT::checkMuICoeffs
     const dictionary& viscosityProperties
 )
 {
-    // Before anything else of the model: in interFoam the missing 0/Theta
-    // (or a keyword of the phase's coefficients) would be reported first
-    // and hide the real problem
-    if (viscosityProperties.parent().found("phases", keyType::LITERAL))
-    {
-        FatalIOErrorInFunction(viscosityProperties)
-            << "transportModel granularEKT is single-phase only (pimpleFoam,"
-            << " simpleFoam, nonNewtonianIcoFoam): its Theta equation has"
-            << " no phase fraction, so in interFoam it would carry"
-            << " granular temperature through the air and across the"
-            << " interface." << nl
-            << "    For the granular phase " << viscosityProperties.dictName()
-            << " of interFoam use transportModel granularMuI (the local"
-            << " mu(I) of the same theory)" << nl
-            << exit(FatalIOError);
-    }
+    // In a phase of a two-phase solver (interFoam: the enclosing
+    // dictionary lists 'phases') the interface treatment is granularMuI's
+    const bool inPhase =
+        viscosityProperties.parent().found("phases", keyType::LITERAL);
     const word& cn = granularRheology::coeffsName;
     if (!viscosityProperties.isDict(cn))
     {
@@ -162,11 +151,25 @@ Foam::viscosityModels::granularEKT::checkMuICoeffs
     // either applied by granularEKT or refused here with the reason and the
     // legal set. granularEKT applies these (the grains, the bulk density,
     // the pressure and its floor, the theory of the law, the output list):
-    const wordHashSet applied
+    wordHashSet applied
     ({
         "d", "rho_p", "rho", "law", "e_n", "mu_p", "pressure", "pMin",
         "regularisation", "lowIRegularisation", "writeFields"
     });
+    if (inPhase)
+    {
+        for
+        (
+            const word& key
+          : granularRheology::interfaceKeywords
+            (
+                granularRheology::interfaceType::alphaWeighted
+            )
+        )
+        {
+            applied.set(key);
+        }
+    }
 
     // The law: its theory gives the closures (c1 ... c4, nu_s)
     const entry* lawPtr = ektIO::find(coeffs, "law");
@@ -332,7 +335,8 @@ Foam::viscosityModels::granularEKT::checkMuICoeffs
             why.set
             (
                 key,
-                "interFoam's interface treatment: granularEKT is single-phase"
+                "the interface treatment of a phase of interFoam: here there"
+                " is no phase (transportProperties lists no 'phases')"
             );
         }
     }
@@ -825,8 +829,99 @@ void Foam::viscosityModels::granularEKT::checkThetaSolvers() const
 }
 
 
+const Foam::volScalarField*
+Foam::viscosityModels::granularEKT::phaseAlpha() const
+{
+    if (!inPhase_)
+    {
+        return nullptr;
+    }
+    const fvMesh& mesh = U_.mesh();
+    const word& aName = rheology_.alphaName();
+    const volScalarField* aPtr = mesh.findObject<volScalarField>(aName);
+    if (!aPtr)
+    {
+        FatalErrorInFunction
+            << "transportModel granularEKT in phase " << name_ << " needs its"
+            << " phase fraction '" << aName << "' (entry 'alphaField' of "
+            << granularRheology::coeffsName << ", default alpha.<phase>) to"
+            << " weight the Theta equation, and there is no such field; legal:"
+            << " one of the solver's phase fractions "
+            << flatOutput(mesh.sortedNames<volScalarField>(wordRe("alpha.*", wordRe::REGEX))) << nl
+            << exit(FatalError);
+    }
+    return aPtr;
+}
+
+
 Foam::tmp<Foam::volScalarField>
-Foam::viscosityModels::granularEKT::reducedPressure(const bool count) const
+Foam::viscosityModels::granularEKT::phaseWeight
+(
+    const volScalarField& alpha
+) const
+{
+    tmp<volScalarField> tw
+    (
+        volScalarField::New
+        (
+            "granularEKT:w",
+            U_.mesh(),
+            dimensionedScalar(dimless, Zero)
+        )
+    );
+    volScalarField& w = tw.ref();
+    const scalar aSmall = rheology_.alphaSmall();
+    const scalarField& a = alpha.primitiveField();
+    forAll(w, i)
+    {
+        // a cell belongs to the phase's equation above alphaSmall
+        w[i] = (std::isfinite(a[i]) && a[i] > aSmall) ? min(a[i], 1) : 0;
+    }
+    // processor and cyclic patches: the neighbours' weights
+    w.correctBoundaryConditions();
+    return tw;
+}
+
+
+void Foam::viscosityModels::granularEKT::checkPhasePatches() const
+{
+    if (!inPhase_)
+    {
+        return;
+    }
+    const wordList legal({"zeroGradient", "inletOutlet"});
+    forAll(Theta_.boundaryField(), patchi)
+    {
+        const polyPatch& pp = U_.mesh().boundaryMesh()[patchi];
+        const word& bc = Theta_.boundaryField()[patchi].type();
+        if
+        (
+            isA<wallPolyPatch>(pp)
+         || polyPatch::constraintType(pp.type())
+         || legal.found(bc)
+        )
+        {
+            continue;
+        }
+        FatalErrorInFunction
+            << "transportModel granularEKT in phase " << name_ << ": patch "
+            << pp.name() << " (type " << pp.type() << ", an open boundary of"
+            << " the mixture, e.g. interFoam's atmosphere) has " << Theta_.name()
+            << " condition " << bc << "; legal on an open patch: zeroGradient"
+            << " or inletOutlet (the air carries no agitation in; the free"
+            << " surface is the phase's zero-flux boundary)" << nl
+            << "    in " << Theta_.objectPath() << nl
+            << exit(FatalError);
+    }
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::viscosityModels::granularEKT::reducedPressure
+(
+    const bool count,
+    const volScalarField* alphaPtr
+) const
 {
     bool kinematic = false;
     const volScalarField* pPtr = lookupPressure(kinematic);
@@ -880,8 +975,24 @@ Foam::viscosityModels::granularEKT::reducedPressure(const bool count) const
         floored
         (
             pPtr->primitiveField(), P.primitiveFieldRef(),
-            count ? &nPFloor_ : nullptr
+            (count && !alphaPtr) ? &nPFloor_ : nullptr
         );
+        if (count && alphaPtr)
+        {
+            // In a phase: the granular region is alpha > 0.5, as granularMuI
+            const scalarField& a = alphaPtr->primitiveField();
+            const scalarField& pl = pPtr->primitiveField();
+            const scalar pMinField = kinematic ? pMin/rho : pMin;
+            nGranular_ = 0;
+            forAll(a, i)
+            {
+                if (std::isfinite(a[i]) && a[i] > 0.5)
+                {
+                    ++nGranular_;
+                    nPFloor_ += (pl[i] > pMinField) ? 0 : 1;
+                }
+            }
+        }
         forAll(P.boundaryField(), patchi)
         {
             floored
@@ -956,7 +1067,8 @@ void Foam::viscosityModels::granularEKT::updateState
 void Foam::viscosityModels::granularEKT::solveTheta
 (
     const volScalarField& P,
-    const volScalarField& gammaDot
+    const volScalarField& gammaDot,
+    const volScalarField* wPtr
 )
 {
     const ektNonLocal& c = *closures_;
@@ -1027,28 +1139,150 @@ void Foam::viscosityModels::granularEKT::solveTheta
         }
     }
 
-    fvScalarMatrix TEqn
-    (
-        fvm::Sp(0.5*w*prod/T0 + (1 + qm)*dissCoeff, Theta_)
-      - (1 + 0.5*w)*prod - qm*dissCoeff*T0
-    );
-    if (conduction_)
+    if (!wPtr)
     {
-        const volScalarField kappa("kappaTheta", (c.c4()/c.c1())*d*P/V);
-        TEqn -= fvm::laplacian(kappa, Theta_);
+        fvScalarMatrix TEqn
+        (
+            fvm::Sp(0.5*w*prod/T0 + (1 + qm)*dissCoeff, Theta_)
+          - (1 + 0.5*w)*prod - qm*dissCoeff*T0
+        );
+        if (conduction_)
+        {
+            const volScalarField kappa("kappaTheta", (c.c4()/c.c1())*d*P/V);
+            TEqn -= fvm::laplacian(kappa, Theta_);
+        }
+        if (ddtTheta_)
+        {
+            TEqn +=
+                (1.5*nuEKT_())
+               *(
+                    fvm::ddt(Theta_)
+                  + fvm::div(phi_, Theta_)
+                  - fvm::Sp(fvc::div(phi_), Theta_)
+                );
+        }
+        TEqn.relax();
+        TEqn.solve();
     }
-    if (ddtTheta_)
+    else
     {
-        TEqn +=
-            (1.5*nuEKT_())
-           *(
-                fvm::ddt(Theta_)
-              + fvm::div(phi_, Theta_)
-              - fvm::Sp(fvc::div(phi_), Theta_)
+        // The phase's balance: every term weighted by the phase (a = alpha
+        // above alphaSmall, 0 in the air), conduction through a face by the
+        // smaller weight of its two cells (no flux into the air: the
+        // zero-flux free surface of the 1D reference), transport by the
+        // weight of the upwind cell (the air carries no Theta in), the
+        // time derivative by the cell's:
+        //   (3/2) nu (a dTheta/dt + div(F Theta) - Theta div F)
+        //       = div(a_min kappa grad Theta) + a (production - dissipation)
+        // with F = a_upwind phi. In the air cells (a = 0) Theta is set to
+        // the dilute local balance d^2 gammaDot^2/R (ell = 1), so that the
+        // phase's viscosity there is that of the local model
+        const volScalarField& a = *wPtr;
+        const fvMesh& mesh = U_.mesh();
+        surfaceScalarField aMin
+        (
+            IOobject
+            (
+                "granularEKT:aMin", U_.time().timeName(), mesh,
+                IOobject::NO_READ, IOobject::NO_WRITE, false
+            ),
+            mesh,
+            dimensionedScalar(dimless, Zero)
+        );
+        surfaceScalarField aUp(aMin);
+        {
+            const labelUList& own = mesh.owner();
+            const labelUList& nei = mesh.neighbour();
+            const scalarField& ai = a.primitiveField();
+            forAll(own, f)
+            {
+                aMin[f] = min(ai[own[f]], ai[nei[f]]);
+                aUp[f] = (phi_[f] >= 0) ? ai[own[f]] : ai[nei[f]];
+            }
+            forAll(a.boundaryField(), patchi)
+            {
+                const fvPatchScalarField& ap = a.boundaryField()[patchi];
+                if (ap.empty())
+                {
+                    continue;
+                }
+                const scalarField aIn(ap.patchInternalField());
+                const scalarField aNb
+                (
+                    ap.coupled() ? ap.patchNeighbourField()() : aIn
+                );
+                const scalarField& phip = phi_.boundaryField()[patchi];
+                scalarField& aMinp = aMin.boundaryFieldRef()[patchi];
+                scalarField& aUpp = aUp.boundaryFieldRef()[patchi];
+                forAll(aIn, i)
+                {
+                    aMinp[i] = min(aIn[i], aNb[i]);
+                    aUpp[i] = (phip[i] >= 0) ? aIn[i] : aNb[i];
+                }
+            }
+        }
+
+        fvScalarMatrix TEqn
+        (
+            fvm::Sp(a()*(0.5*w*prod/T0 + (1 + qm)*dissCoeff), Theta_)
+          - a()*((1 + 0.5*w)*prod + qm*dissCoeff*T0)
+        );
+        if (conduction_)
+        {
+            const volScalarField kappa("kappaTheta", (c.c4()/c.c1())*d*P/V);
+            const surfaceScalarField kappaf
+            (
+                "kappaTheta", aMin*fvc::interpolate(kappa)
             );
+            TEqn -= fvm::laplacian(kappaf, Theta_);
+        }
+        if (ddtTheta_)
+        {
+            const surfaceScalarField F("phiTheta", aUp*phi_);
+            TEqn +=
+                (1.5*nuEKT_())
+               *(
+                    a()*fvm::ddt(Theta_)
+                  + fvm::div(F, Theta_, "div(phi,Theta)")
+                  - fvm::Sp(fvc::div(F), Theta_)
+                );
+        }
+        TEqn.relax();
+
+        // The air cells: out of the phase's equation
+        const scalar dsqr = sqr(rheology_.d());
+        const scalar rR = 1/c.R();
+        const scalarField& ai = a.primitiveField();
+        const scalarField& gd = gammaDot.primitiveField();
+        DynamicList<label> air;
+        DynamicList<scalar> airTheta;
+        forAll(ai, i)
+        {
+            if (!(ai[i] > 0))
+            {
+                const scalar g =
+                    (std::isfinite(gd[i]) && gd[i] > 0) ? gd[i] : 0;
+                air.append(i);
+                airTheta.append(max(dsqr*sqr(g)*rR, ThetaMin_));
+            }
+        }
+        // setValues keeps the row's diagonal (source = value diag): the air
+        // rows have none, so they get the largest of the phase's rows
+        scalarField& diag = TEqn.diag();
+        scalar dMax = 0;
+        forAll(diag, i)
+        {
+            dMax = max(dMax, mag(diag[i]));
+        }
+        dMax = returnReduce(dMax, maxOp<scalar>());
+        for (const label i : air)
+        {
+            diag[i] = (dMax > 0) ? dMax : 1;
+        }
+        TEqn.setValues(air, airTheta);
+        TEqn.solve();
     }
-    TEqn.relax();
-    TEqn.solve();
+
 
     scalarField& T = Theta_.primitiveFieldRef();
     forAll(T, i)
@@ -1062,17 +1296,28 @@ void Foam::viscosityModels::granularEKT::solveTheta
 }
 
 
-void Foam::viscosityModels::granularEKT::updateNu(const volScalarField& P)
+void Foam::viscosityModels::granularEKT::updateNu
+(
+    const volScalarField& P,
+    const volScalarField* alphaPtr
+)
 {
     const scalar f =
         closures_->K()*rheology_.d()*rheology_.rho_p()/rheology_.rho();
     const scalar TMin = ThetaMin_;
     const scalar cap = nuEffMax_;
+    // interface alphaWeighted: the mixture alpha nu carries the full
+    // granular stress where the interface cuts a cell (granularMuI's rule)
+    const bool divide =
+        alphaPtr
+     && rheology_.interface() == granularRheology::interfaceType::alphaWeighted;
+    const scalar aSmall = rheology_.alphaSmall();
 
     auto eval = [&]
     (
         const UList<scalar>& Pl,
         const UList<scalar>& Tl,
+        const UList<scalar>* al,
         UList<scalar>& nul,
         label& nCap,
         label& nFloor
@@ -1086,7 +1331,12 @@ void Foam::viscosityModels::granularEKT::updateNu(const volScalarField& P)
                 T = TMin;
                 ++nFloor;
             }
-            const scalar nu = f*Pl[i]/std::sqrt(T);
+            scalar nu = f*Pl[i]/std::sqrt(T);
+            if (al)
+            {
+                const scalar ai = std::isfinite((*al)[i]) ? (*al)[i] : aSmall;
+                nu /= (ai > aSmall) ? ai : aSmall;
+            }
             if (nu >= cap)
             {
                 nul[i] = cap;
@@ -1104,6 +1354,7 @@ void Foam::viscosityModels::granularEKT::updateNu(const volScalarField& P)
     eval
     (
         P.primitiveField(), Theta_.primitiveField(),
+        divide ? &alphaPtr->primitiveField() : nullptr,
         nu_.primitiveFieldRef(), nCap_, nFloor_
     );
     forAll(nu_.boundaryField(), patchi)
@@ -1112,6 +1363,7 @@ void Foam::viscosityModels::granularEKT::updateNu(const volScalarField& P)
         eval
         (
             P.boundaryField()[patchi], Theta_.boundaryField()[patchi],
+            divide ? &alphaPtr->boundaryField()[patchi] : nullptr,
             nu_.boundaryFieldRef()[patchi], nc, nf
         );
     }
@@ -1185,6 +1437,10 @@ Foam::viscosityModels::granularEKT::granularEKT
             IOobject::NO_READ,
             IOobject::NO_WRITE
         )
+    ),
+    inPhase_
+    (
+        viscosityProperties.parent().found("phases", keyType::LITERAL)
     )
 {
     if (Theta_.dimensions() != sqr(dimVelocity))
@@ -1199,11 +1455,13 @@ Foam::viscosityModels::granularEKT::granularEKT
     checkTheta();
     readEKTCoeffs(viscosityProperties);
     checkWallPairs();
+    checkPhasePatches();
 
+    const volScalarField* alphaPtr = phaseAlpha();
     tmp<volScalarField> tP(reducedPressure());
     tmp<volScalarField> tgd(strainRate());
     updateState(tP(), tgd());
-    updateNu(tP());
+    updateNu(tP(), alphaPtr);
     updateFields(tP(), tgd());
 }
 
@@ -1214,13 +1472,18 @@ void Foam::viscosityModels::granularEKT::correct()
 {
     const Time& runTime = U_.time();
     const bool writing = runTime.writeTime();
-    tmp<volScalarField> tP(reducedPressure(writing));
+    const volScalarField* alphaPtr = phaseAlpha();
+    tmp<volScalarField> tP(reducedPressure(writing, alphaPtr));
     tmp<volScalarField> tgd(strainRate());
+    tmp<volScalarField> tw
+    (
+        alphaPtr ? phaseWeight(*alphaPtr) : tmp<volScalarField>()
+    );
 
     for (label k = 0; k < nThetaIter_; ++k)
     {
         updateState(tP(), tgd());
-        solveTheta(tP(), tgd());
+        solveTheta(tP(), tgd(), tw.valid() ? &tw() : nullptr);
     }
     // The state of the new Theta: on the boundary always (the wall
     // conditions read nuEKT and muEKT there in the next momentum and Theta
@@ -1228,7 +1491,7 @@ void Foam::viscosityModels::granularEKT::correct()
     // recomputes them from its own P and gammaDot before using them. Half
     // the volume-fraction inversions of a step, the same results bit for bit
     updateState(tP(), tgd(), writing);
-    updateNu(tP());
+    updateNu(tP(), alphaPtr);
     if (writing)
     {
         updateFields(tP(), tgd());
@@ -1236,11 +1499,15 @@ void Foam::viscosityModels::granularEKT::correct()
     if (writing && runTime.timeIndex() != reportedTimeIndex_)
     {
         reportedTimeIndex_ = runTime.timeIndex();
-        const label nCells = returnReduce(U_.mesh().nCells(), sumOp<label>());
+        const label nCells = returnReduce
+        (
+            alphaPtr ? nGranular_ : U_.mesh().nCells(), sumOp<label>()
+        );
         const label nCap = returnReduce(nCap_, sumOp<label>());
         const label nFloor = returnReduce(nFloor_, sumOp<label>());
         const label nPFloor = returnReduce(nPFloor_, sumOp<label>());
-        Info<< "granularEKT " << name_ << ": " << nCells << " cells, "
+        Info<< "granularEKT " << name_ << ": " << nCells
+            << (alphaPtr ? " granular cells (alpha > 0.5), " : " cells, ")
             << nFloor << " at ThetaMin, " << nCap << " at nuEffMax, "
             << nPFloor << " at pMin (p <= pMin)" << endl;
         warnFlooredPressure();

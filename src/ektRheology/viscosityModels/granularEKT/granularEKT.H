@@ -66,9 +66,26 @@ Description
     with ddtTheta off, diagonal with both off: fvSolution's Theta and
     ThetaFinal entries are checked at read time against OpenFOAM's tables
     of that symmetry (ddtTheta off with the tutorial's PBiCGStab/DILU:
-    FatalError naming DIC).  Single-phase solvers only: in an interFoam
-    phase the model stops at read time (its Theta equation has no phase
-    fraction).
+    FatalError naming DIC).
+
+    In a phase of interFoam (transportProperties lists 'phases';
+    tutorials/nonLocal/inclinedPlaneAir) the Theta balance is the phase's,
+    with a = alpha where alpha > alphaSmall and 0 elsewhere (the air):
+    \verbatim
+        (3/2) nu (a dTheta/dt + div(F Theta) - Theta div F)
+            = div(a_min kappa grad Theta) + a (production - dissipation)
+    \endverbatim
+    F = a_upwind phi (the air carries no Theta in), a_min the smaller weight
+    of a face's two cells: no conduction into the air, the zero-flux free
+    surface of the 1D reference (ektfoam nonlocal-incline).  In the air
+    cells Theta is set to the dilute local balance d^2 gammaDot^2/R (ell =
+    1), so the phase's viscosity there is the local model's, as granularMuI
+    gives it.  nu_eff follows granularMuI's interface treatment (keyword
+    interface, default alphaWeighted: divided by max(alpha, alphaSmall),
+    then capped).  Open patches (not walls, not constraints: the
+    atmosphere) take zeroGradient or inletOutlet for Theta (FatalError
+    otherwise, at read time); a missing phase fraction is a FatalError
+    naming it.
 
     Pressure: exactly as granularMuI (the same code, inherited): the field
     named by 'pressure' in granularMuICoeffs, looked up in correct()
@@ -90,7 +107,8 @@ Description
     - granularMuICoeffs holds only what granularEKT applies: d, rho_p, rho,
       law (EKTdirect or EKTtable: their theory, not a table), e_n, mu_p,
       pressure, pMin, regularisation none, lowIRegularisation none,
-      writeFields (I pressure).  A keyword granularMuI would read and
+      writeFields (I pressure), and in a phase of interFoam interface,
+      alphaSmall, alphaField.  A keyword granularMuI would read and
       granularEKT not apply (nuMax, tolerance, interface, ...), another
       regularisation or law, writeFields mu/alpha/L/illPosed (muEKT and
       nuEKT are the model's) is a FatalIOError with the reason and the
@@ -206,6 +224,11 @@ class granularEKT
         //- Constants for the wall conditions
         IOdictionary constants_;
 
+        //- In a phase of a two-phase solver (the enclosing dictionary lists
+        //- 'phases'): the Theta equation is the phase's (weighted by the
+        //- phase fraction, zero flux into the air)
+        bool inPhase_;
+
 
     // Private Member Functions
 
@@ -263,8 +286,26 @@ class granularEKT
         void checkThetaSolvers() const;
 
         //- P = p_Pa/rho_p [m2/s2], with boundary values; with count the
-        //- cells at pMin into nPFloor_ (write times)
-        tmp<volScalarField> reducedPressure(const bool count = false) const;
+        //- cells at pMin into nPFloor_ (write times): of the cells with
+        //- alpha > 0.5 in a phase (alphaPtr), else of every cell
+        tmp<volScalarField> reducedPressure
+        (
+            const bool count = false,
+            const volScalarField* alphaPtr = nullptr
+        ) const;
+
+        //- The phase fraction in a phase (FatalError naming the field when
+        //- it does not exist), nullptr single-phase
+        const volScalarField* phaseAlpha() const;
+
+        //- The weight of the phase's Theta equation: alpha where alpha >
+        //- alphaSmall, 0 elsewhere (the air), coupled patches exchanged
+        tmp<volScalarField> phaseWeight(const volScalarField& alpha) const;
+
+        //- FatalError at read time in a phase when an open patch (not a
+        //- wall, not a constraint) has a Theta condition other than
+        //- zeroGradient or inletOutlet (the air carries no agitation in)
+        void checkPhasePatches() const;
 
         //- nuEKT, muEKT, ell from P, gammaDot and Theta: on the boundary,
         //- and in the cells too unless cells = false
@@ -275,15 +316,23 @@ class granularEKT
             const bool cells = true
         );
 
-        //- One implicit solve of the Theta equation
+        //- One implicit solve of the Theta equation; in a phase (wPtr:
+        //- phaseWeight) the phase's equation, with Theta in the air cells
+        //- set to the dilute local balance d^2 gammaDot^2/R
         void solveTheta
         (
             const volScalarField& P,
-            const volScalarField& gammaDot
+            const volScalarField& gammaDot,
+            const volScalarField* wPtr = nullptr
         );
 
-        //- nu_eff from P and Theta
-        void updateNu(const volScalarField& P);
+        //- nu_eff from P and Theta (in a phase with interface
+        //- alphaWeighted: divided by max(alpha, alphaSmall), then capped)
+        void updateNu
+        (
+            const volScalarField& P,
+            const volScalarField* alphaPtr = nullptr
+        );
 
 
 public:

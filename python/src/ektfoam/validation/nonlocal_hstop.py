@@ -2,7 +2,8 @@
 
 Each run folder ``run_<theta>_<fraction>`` (written by the tutorial's Allrun) is a granularEKT
 column (pimpleFoam, or with ``-air`` the granular phase of granularInterFoam under air) of depth
-``fraction * h_stop(theta)``; its ``constant/slope`` records theta, h_stop and the fraction. Per angle, with the thin (fraction < 1) and thick (fraction > 1) runs:
+``fraction * h_stop(theta)``; its ``constant/slope`` records theta, h_stop and the fraction.
+Per angle, with the thin (fraction < 1) and thick (fraction > 1) runs:
 
 - ``creepFraction``: the thin layer's final mean velocity over the thick layer's (it stops, down
   to the creep of the Theta floor);

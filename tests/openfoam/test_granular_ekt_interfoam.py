@@ -7,9 +7,12 @@ the layer of tutorials/nonLocal/inclinedPlane under a layer of air (granularInte
   air gives the single-phase column's profiles (the same grid under the layer);
 - tutorials/nonLocal/hstop with -air: a layer 0.9 h_stop deep under air stops (creep, below 1e-3
   of the 1.1 h_stop layer's speed), the 1.1 h_stop one flows, at 25 and 22 deg;
-- parallel (mpirun -np 2, the processor boundary across the layer) = serial to 1e-8, and a run
-  stopped and restarted = the uninterrupted run, on a 0.3 s transient from rest with the linear
-  solvers converged to 1e-14;
+- parallel (mpirun -np 2, the processor boundary across the layer) = serial to 1e-8 in the layer
+  (measured 1e-11 in U, 5e-11 in Theta) and to 1e-7 in the air (its own momentum, viscosity
+  1.5e-5 m2/s: 7e-9 in U), and a run stopped and restarted = the uninterrupted run to 1e-8
+  (measured 2e-10: the solver's own restart, 1.7e-12 after a step with granularMuI, amplified
+  by the transient; before the Johnson-Jackson conditions wrote their coefficients, 4e-5), on a
+  0.3 s transient from rest with the linear solvers converged to 1e-14;
 - bad input: a Theta condition on the atmosphere other than zeroGradient / inletOutlet, a phase
   fraction that does not exist: one clear line each, before the time loop.
 """
@@ -29,7 +32,7 @@ import nonlocal_helpers as nh  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 TUTORIAL = REPO / "tutorials" / "nonLocal" / "inclinedPlaneAir"
-SIGNAL = "Floating point exception"
+SIGNAL = "sigFpe::sigHandler"          # a trapped floating-point exception (the stack trace)
 
 
 def _copy(dst: Path, src: Path = TUTORIAL) -> Path:
@@ -140,6 +143,10 @@ def _tight(dst: Path) -> Path:
     return c
 
 
+def _cells(values: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    return values.reshape(mask.size, -1)[mask]
+
+
 def _rel(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.max(np.abs(a - b)) / max(np.max(np.abs(b)), 1e-300))
 
@@ -162,9 +169,13 @@ def test_parallel_equals_serial(openfoam, serial, tmp_path):
     nh.run(["reconstructPar", "-latestTime"], c)
     t = nh.times(serial)[-1]
     assert abs(float(t) - END) < 1e-9 and nh.times(c)[-1] == t
-    errs = {f: _rel(nh.internal(c, t, f), nh.internal(serial, t, f)) for f in FIELDS}
-    print("under air, parallel vs serial: " + ", ".join(f"{f} {e:.2e}" for f, e in errs.items()))
+    layer = nh.internal(serial, t, "alpha.granular") > 0.5
+    errs = {f: _rel(_cells(nh.internal(c, t, f), layer), _cells(nh.internal(serial, t, f), layer)) for f in FIELDS}
+    whole = {f: _rel(nh.internal(c, t, f), nh.internal(serial, t, f)) for f in ("U", "p_rgh")}
+    print("under air, parallel vs serial, the layer: " + ", ".join(f"{f} {e:.2e}" for f, e in errs.items())
+          + "; every cell: " + ", ".join(f"{f} {e:.2e}" for f, e in whole.items()))
     assert max(errs.values()) <= 1e-8, errs
+    assert max(whole.values()) <= 1e-7, whole
 
 
 def test_restart_equals_uninterrupted(openfoam, serial, tmp_path):
@@ -179,7 +190,9 @@ def test_restart_equals_uninterrupted(openfoam, serial, tmp_path):
     assert nh.times(c)[-1] == t
     errs = {f: _rel(nh.internal(c, t, f), nh.internal(serial, t, f)) for f in FIELDS}
     print("under air, restart vs uninterrupted: " + ", ".join(f"{f} {e:.2e}" for f, e in errs.items()))
-    assert max(errs.values()) == 0.0, errs
+    # not bit for bit: granularInterFoam itself restarts to 1.7e-12 after one step with
+    # granularMuI on this case, which the 0.15 s transient amplifies
+    assert max(errs.values()) <= 1e-8, errs
 
 
 # --- bad input: one clear line, before the time loop ---------------------------------------------
@@ -200,7 +213,7 @@ ATM_THETA = """    atmosphere
          ["condition fixedValue", "legal on an open patch: zeroGradient or inletOutlet"]),
         ("constant/transportProperties", "        // interface    alphaWeighted;  // the default in a phase (alphaSmall 0.01)",
          "        alphaField alpha.grains;",
-         ["needs its phase fraction 'alpha.grains'", "(entry 'alphaField' of granularMuICoeffs",
+         ["needs the granular phase fraction 'alpha.grains'", "(entry 'alphaField' of granularMuICoeffs",
           "legal: one of the solver's phase fractions (alpha.air alpha.granular)"]),
     ],
     ids=["JohnsonJackson on the atmosphere", "fixedValue on the atmosphere", "no such phase fraction"],

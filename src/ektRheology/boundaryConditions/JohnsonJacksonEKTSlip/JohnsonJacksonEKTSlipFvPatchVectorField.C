@@ -58,7 +58,13 @@ JohnsonJacksonEKTSlipFvPatchVectorField
 )
 :
     partialSlipFvPatchVectorField(p, iF),
-    coeffs_(ektWall::read(dict, typeName, false, wordList({"refValue"})))
+    coeffs_
+    (
+        ektWall::read
+        (
+            dict, typeName, false, wordList({"refValue", "valueFraction"})
+        )
+    )
 {
     // No slip until the model's nuEKT exists; refValue: the wall velocity
     refValue() = Zero;      // left unset by partialSlip's (p, iF) constructor
@@ -82,7 +88,15 @@ JohnsonJacksonEKTSlipFvPatchVectorField
             }
         }
     }
+    // The slip fraction of the last step (written, so that a restart's
+    // first gradient of U is the uninterrupted run's: interFoam forms the
+    // strain rate, hence the wall's stress ratio muEKT, before the first
+    // momentum equation updates it); no slip when absent
     valueFraction() = 1;
+    if (dict.found("valueFraction"))
+    {
+        valueFraction() = scalarField("valueFraction", dict, p.size());
+    }
     if (dict.found("value"))
     {
         fvPatchVectorField::operator=
@@ -172,6 +186,7 @@ void Foam::JohnsonJacksonEKTSlipFvPatchVectorField::write(Ostream& os) const
     fvPatchVectorField::write(os);
     ektWall::write(os, coeffs_, false);
     refValue().writeEntry("refValue", os);
+    valueFraction().writeEntry("valueFraction", os);
     writeEntry("value", os);
 }
 

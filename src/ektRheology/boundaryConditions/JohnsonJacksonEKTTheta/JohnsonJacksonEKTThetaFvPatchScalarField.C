@@ -60,11 +60,25 @@ JohnsonJacksonEKTThetaFvPatchScalarField
 )
 :
     mixedFvPatchScalarField(p, iF),
-    coeffs_(ektWall::read(dict, typeName, true))
+    coeffs_
+    (
+        ektWall::read
+        (
+            dict, typeName, true, wordList({"refGradient", "valueFraction"})
+        )
+    )
 {
+    // The coefficients of the last step (written, read back on a restart:
+    // the gradient of Theta before the first solve is then the uninterrupted
+    // run's); zero flux when absent
     refValue() = Zero;
     refGrad() = Zero;
     valueFraction() = Zero;
+    if (dict.found("refGradient") && dict.found("valueFraction"))
+    {
+        refGrad() = scalarField("refGradient", dict, p.size());
+        valueFraction() = scalarField("valueFraction", dict, p.size());
+    }
     if (dict.found("value"))
     {
         fvPatchScalarField::operator=
@@ -172,6 +186,8 @@ void Foam::JohnsonJacksonEKTThetaFvPatchScalarField::write
 {
     fvPatchScalarField::write(os);
     ektWall::write(os, coeffs_, true);
+    refGrad().writeEntry("refGradient", os);
+    valueFraction().writeEntry("valueFraction", os);
     writeEntry("value", os);
 }
 

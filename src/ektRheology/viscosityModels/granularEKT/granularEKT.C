@@ -842,12 +842,18 @@ Foam::viscosityModels::granularEKT::phaseAlpha() const
     if (!aPtr)
     {
         FatalErrorInFunction
-            << "transportModel granularEKT in phase " << name_ << " needs its"
+            << "transportModel granularEKT in phase " << phaseName_ << " needs its"
             << " phase fraction '" << aName << "' (entry 'alphaField' of "
             << granularRheology::coeffsName << ", default alpha.<phase>) to"
             << " weight the Theta equation, and there is no such field; legal:"
             << " one of the solver's phase fractions "
-            << flatOutput(mesh.sortedNames<volScalarField>(wordRe("alpha.*", wordRe::REGEX))) << nl
+            << ektIO::words
+               (
+                   mesh.sortedNames<volScalarField>
+                   (
+                       wordRe("alpha\\..*", wordRe::REGEX)
+                   )
+               ).c_str() << nl
             << exit(FatalError);
     }
     return aPtr;
@@ -904,7 +910,7 @@ void Foam::viscosityModels::granularEKT::checkPhasePatches() const
             continue;
         }
         FatalErrorInFunction
-            << "transportModel granularEKT in phase " << name_ << ": patch "
+            << "transportModel granularEKT in phase " << phaseName_ << ": patch "
             << pp.name() << " (type " << pp.type() << ", an open boundary of"
             << " the mixture, e.g. interFoam's atmosphere) has " << Theta_.name()
             << " condition " << bc << "; legal on an open patch: zeroGradient"
@@ -1441,7 +1447,8 @@ Foam::viscosityModels::granularEKT::granularEKT
     inPhase_
     (
         viscosityProperties.parent().found("phases", keyType::LITERAL)
-    )
+    ),
+    phaseName_(viscosityProperties.dictName())
 {
     if (Theta_.dimensions() != sqr(dimVelocity))
     {
@@ -1480,7 +1487,12 @@ void Foam::viscosityModels::granularEKT::correct()
         alphaPtr ? phaseWeight(*alphaPtr) : tmp<volScalarField>()
     );
 
-    for (label k = 0; k < nThetaIter_; ++k)
+    // interFoam's mixture corrects its viscosities when it is built, before
+    // the pressure exists: Theta is not solved then (it would be, once more,
+    // with p = pMin, and a restart would not continue the run)
+    bool kinematic = false;
+    const bool havePressure = lookupPressure(kinematic);
+    for (label k = 0; havePressure && k < nThetaIter_; ++k)
     {
         updateState(tP(), tgd());
         solveTheta(tP(), tgd(), tw.valid() ? &tw() : nullptr);

@@ -229,6 +229,9 @@ class granularEKT
         //- phase fraction, zero flux into the air)
         bool inPhase_;
 
+        //- The phase's name (its dictionary in transportProperties)
+        word phaseName_;
+
 
     // Private Member Functions
 

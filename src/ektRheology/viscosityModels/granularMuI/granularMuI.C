@@ -384,13 +384,22 @@ Foam::viscosityModels::granularMuI::lookupPhaseAlpha() const
     const volScalarField* aPtr = mesh.findObject<volScalarField>(aName);
     if (!aPtr)
     {
+        // granularMuI and granularEKT (whose base constructor comes here)
         FatalErrorInFunction
-            << "granularMuI " << name_ << ": interface alphaWeighted needs"
-            << " the granular phase fraction '" << aName << "' (entry"
+            << "The granular viscosity " << name_ << " (granularMuI,"
+            << " granularEKT): interface alphaWeighted needs the"
+            << " granular phase fraction '" << aName << "' (entry"
             << " 'alphaField' of " << granularRheology::coeffsName
-            << ", default alpha.<phase>); it exists in interFoam only." << nl
-            << "    volScalarFields here: "
-            << flatOutput(mesh.sortedNames<volScalarField>()) << nl
+            << ", default alpha.<phase>), and there is no such field; legal:"
+            << " one of the solver's phase fractions "
+            << ektIO::words
+               (
+                   mesh.sortedNames<volScalarField>
+                   (
+                       wordRe("alpha\\..*", wordRe::REGEX)
+                   )
+               ).c_str()
+            << " (a phase of interFoam)" << nl
             << exit(FatalError);
     }
     return aPtr;

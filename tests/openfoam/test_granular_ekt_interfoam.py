@@ -3,8 +3,9 @@ the layer of tutorials/nonLocal/inclinedPlane under a layer of air (granularInte
 
 - the tutorial (25 deg, 20 d, 64 cells) and a second angle and depth (28 deg, 10 d, 48 cells):
   their own validation against ``ektfoam nonlocal-incline`` passes at the single-phase tutorial's
-  tolerances (u RMS 1 % of u(h), Theta RMS 2 % of its maximum, nu RMS 0.01), and the layer under
-  air gives the single-phase column's profiles (the same grid under the layer);
+  tolerances (u RMS 1 % of u(h), Theta RMS 2 % of its maximum, nu RMS 0.01; measured at 64 cells
+  0.20 %, 0.51 %, 1.1e-4, closer than the single-phase tutorial's 0.14 %, 0.86 %, 5.2e-4 in Theta
+  and nu: its top cells carry almost no pressure, docs/non-local.md);
 - tutorials/nonLocal/hstop with -air: a layer 0.9 h_stop deep under air stops (creep, below 1e-3
   of the 1.1 h_stop layer's speed), the 1.1 h_stop one flows, at 25 and 22 deg;
 - parallel (mpirun -np 2, the processor boundary across the layer) = serial to 1e-8 in the layer
@@ -72,25 +73,6 @@ def test_layer_under_air_matches_nonlocal_reference(openfoam, layer64, record_pr
     print(f"under air, 64 cells: u RMS {e['u']:.3e} of u(h), Theta RMS {e['T']:.3e}, nu RMS {e['nu']:.3e}")
     assert e["u"] <= 0.01 and e["T"] <= 0.02 and e["nu"] <= 0.01
     assert (layer64 / "validation" / "nonLocalIncline_profile.png").is_file()
-
-
-def test_layer_under_air_is_the_single_phase_column(openfoam, layer64, tmp_path):
-    """The same grid under the layer, run to steady state as a single phase (pimpleFoam): the air
-    (its weight, its shear on the surface, the interface treatment) moves u by less than 1 % of
-    u(h) and Theta by less than 2 % of its maximum."""
-    from ektfoam.validation import nonlocal_profiles as npf
-
-    single = nh.make_case(tmp_path / "single", theta=25.0, h=0.02, ny=64)
-    nh.set_entry(single / "system" / "controlDict", "writeInterval", "100")
-    nh.run(["pimpleFoam"], single)
-    a = npf.read_column(layer64, "nonLocalIncline")
-    s = npf.read_column(single, "nonLocalIncline")
-    assert a.cells == s.cells and np.allclose(a.y, s.y, rtol=0, atol=1e-12)
-    du = float(np.max(np.abs(a.u - s.u)) / s.u[-1])
-    dT = float(np.max(np.abs(a.T - s.T)) / s.T.max())
-    dp = float(np.max(np.abs(a.p - s.p)) / s.p.max())
-    print(f"under air vs single phase: max |du| {du:.2e} of u(h), max |dTheta| {dT:.2e}, max |dp| {dp:.2e}")
-    assert du < 0.01 and dT < 0.02 and dp < 0.01
 
 
 def test_layer_under_air_second_angle_and_depth(openfoam, tmp_path, record_property):

@@ -1448,7 +1448,8 @@ Foam::viscosityModels::granularEKT::granularEKT
     (
         viscosityProperties.parent().found("phases", keyType::LITERAL)
     ),
-    phaseName_(viscosityProperties.dictName())
+    phaseName_(viscosityProperties.dictName()),
+    solvedTimeIndex_(-1)
 {
     if (Theta_.dimensions() != sqr(dimVelocity))
     {
@@ -1487,12 +1488,20 @@ void Foam::viscosityModels::granularEKT::correct()
         alphaPtr ? phaseWeight(*alphaPtr) : tmp<volScalarField>()
     );
 
-    // interFoam's mixture corrects its viscosities when it is built, before
-    // the pressure exists: Theta is not solved then (it would be, once more,
-    // with p = pMin, and a restart would not continue the run)
+    // nThetaIter solves a time step: interFoam corrects the mixture after
+    // each alpha sub-step (4 calls a step in the tutorials), and the calls
+    // after the first only update nu_eff for the new alpha (P and U have not
+    // moved). Nor is Theta solved when interFoam builds the mixture, before
+    // the pressure exists (it would be, with p = pMin, and a restart would
+    // not continue the run)
     bool kinematic = false;
-    const bool havePressure = lookupPressure(kinematic);
-    for (label k = 0; havePressure && k < nThetaIter_; ++k)
+    const bool solve =
+        lookupPressure(kinematic) && runTime.timeIndex() != solvedTimeIndex_;
+    if (solve)
+    {
+        solvedTimeIndex_ = runTime.timeIndex();
+    }
+    for (label k = 0; solve && k < nThetaIter_; ++k)
     {
         updateState(tP(), tgd());
         solveTheta(tP(), tgd(), tw.valid() ? &tw() : nullptr);

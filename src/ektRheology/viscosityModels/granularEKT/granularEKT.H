@@ -125,9 +125,10 @@ Description
     than half of the cells are at pMin.
 
     Coupling: the solver's momentum equation uses the nu_eff of the last
-    correct() (lagged, as with every viscosityModel).  correct() runs
-    nThetaIter passes of (closures from the current Theta, one Theta
-    solve).  Measured (32-cell inclined column from rest, docs/non-local.md):
+    correct() (lagged, as with every viscosityModel).  The first correct()
+    of a time step runs nThetaIter passes of (closures from the current
+    Theta, one Theta solve); later calls in the same step (interFoam's,
+    after each alpha sub-step) only update nu_eff.  Measured (32-cell inclined column from rest, docs/non-local.md):
     1 and 3 passes give the same steady state (1e-8 in u, 2e-8 in Theta);
     with 1 pass the start-up differs (mean velocity 11 % higher at 0.1 s,
     0.9 % at 1 s, 0.014 % at 5 s).  ddtTheta off drops the transient term
@@ -231,6 +232,9 @@ class granularEKT
 
         //- The phase's name (its dictionary in transportProperties)
         word phaseName_;
+
+        //- Time index of the last Theta solve (nThetaIter solves a step)
+        label solvedTimeIndex_;
 
 
     // Private Member Functions

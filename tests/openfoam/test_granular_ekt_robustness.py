@@ -483,8 +483,10 @@ WALLS = [
      ["Entry 'restitution' of boundary condition JohnsonJacksonEKTSlip would not be applied",
       "e_w belongs to JohnsonJacksonEKTTheta"]),
     ("U refvalue", "U", JJ_U + "\n        refvalue uniform (1 0 0);", ["'refvalue': did you mean 'refValue'?"]),
-    ("U valueFraction", "U", JJ_U + "\n        valueFraction uniform 1;",
-     ["Unknown keyword(s) 1(valueFraction)", "(boundary condition JohnsonJacksonEKTSlip)"]),
+    # valueFraction is the condition's written state (read back on a restart); refGradient is the
+    # Theta condition's, not the slip's
+    ("U refGradient", "U", JJ_U + "\n        refGradient uniform 0;",
+     ["Unknown keyword(s) 1(refGradient)", "(boundary condition JohnsonJacksonEKTSlip)"]),
     ("U nu_max 0.3 (range kept)", "U", JJ_U + "\n        nu_max 0.3;", ["= 0.3 is out of range: legal 0.4 < nu_max < 0.64"]),
 ]
 

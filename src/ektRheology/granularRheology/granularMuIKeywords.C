@@ -285,7 +285,7 @@ Foam::granularRheology::keywordReference()
         },
         {
             "nThetaIter",
-            "granularEKT (in granularEKTCoeffs): Theta solves per correct()",
+            "granularEKT (in granularEKTCoeffs): Theta solves per time step",
             "integer 1 ... 100",
             "1"
         },

@@ -690,14 +690,14 @@ void Foam::viscosityModels::granularEKT::readEKTCoeffs
     const scalar nIter = ektIO::getScalarOrDefault
     (
         coeffs, "nThetaIter", dimless, ektIO::range::closed(1, 100),
-        "Theta passes per correct() [-]", 1
+        "Theta solves per time step [-]", 1
     );
     if (nIter != std::floor(nIter))
     {
         ektIO::rangeError
         (
             coeffs, "nThetaIter", nIter, "an integer 1 ... 100",
-            "Theta passes per correct() [-]"
+            "Theta solves per time step [-]"
         );
     }
 

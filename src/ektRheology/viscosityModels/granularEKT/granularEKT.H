@@ -162,7 +162,7 @@ Usage
             Theta       Theta;  // granular temperature field (default Theta)
             ThetaMin    1e-10;  // floor [m2/s2] (default 1e-10)
             nuEffMax    1e4;    // viscosity cap [m2/s] (default 1e4)
-            nThetaIter  1;      // Theta passes per correct() (default 1)
+            nThetaIter  1;      // Theta solves per time step (default 1)
             conduction  on;     // on | off: local balance only (default on)
             ddtTheta    on;     // off: no transient/convection term
         }
@@ -204,7 +204,7 @@ class granularEKT
         scalar ThetaMin_;
         scalar nuEffMax_;
 
-        //- Theta passes per correct()
+        //- Theta solves per time step
         label nThetaIter_;
 
         //- Conduction, transient term

@@ -189,7 +189,7 @@ Usage
         Theta | granularEKT (in granularEKTCoeffs): granular temperature field [m2/s2], read from 0/<Theta> | a volScalarField [0 2 -2 0 0 0 0] of its own (not the pressure's), values 0 <= Theta < c^2 = 8.987551787e16 in every cell and boundary face (checked when read) | Theta
         ThetaMin | granularEKT (in granularEKTCoeffs): floor of Theta [m2/s2] | > 0 | 1e-10
         nuEffMax | granularEKT (in granularEKTCoeffs): cap of nu_eff [m2/s] | > 0 | 1e4
-        nThetaIter | granularEKT (in granularEKTCoeffs): Theta solves per correct() | integer 1 ... 100 | 1
+        nThetaIter | granularEKT (in granularEKTCoeffs): Theta solves per time step | integer 1 ... 100 | 1
         conduction | granularEKT (in granularEKTCoeffs): the conduction term of the Theta equation | on, off | on
         ddtTheta | granularEKT (in granularEKTCoeffs): the transient and convection terms (off: quasi-steady Theta) | on, off | on
     \endtable

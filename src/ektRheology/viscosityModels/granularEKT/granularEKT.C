@@ -832,31 +832,9 @@ void Foam::viscosityModels::granularEKT::checkThetaSolvers() const
 const Foam::volScalarField*
 Foam::viscosityModels::granularEKT::phaseAlpha() const
 {
-    if (!inPhase_)
-    {
-        return nullptr;
-    }
-    const fvMesh& mesh = U_.mesh();
-    const word& aName = rheology_.alphaName();
-    const volScalarField* aPtr = mesh.findObject<volScalarField>(aName);
-    if (!aPtr)
-    {
-        FatalErrorInFunction
-            << "transportModel granularEKT in phase " << phaseName_ << " needs its"
-            << " phase fraction '" << aName << "' (entry 'alphaField' of "
-            << granularRheology::coeffsName << ", default alpha.<phase>) to"
-            << " weight the Theta equation, and there is no such field; legal:"
-            << " one of the solver's phase fractions "
-            << ektIO::words
-               (
-                   mesh.sortedNames<volScalarField>
-                   (
-                       wordRe("alpha\\..*", wordRe::REGEX)
-                   )
-               ).c_str() << nl
-            << exit(FatalError);
-    }
-    return aPtr;
+    // In a phase the weight of the Theta equation, whatever the interface
+    // treatment of nu_eff
+    return inPhase_ ? &requirePhaseAlpha() : nullptr;
 }
 
 
@@ -1483,10 +1461,6 @@ void Foam::viscosityModels::granularEKT::correct()
     const volScalarField* alphaPtr = phaseAlpha();
     tmp<volScalarField> tP(reducedPressure(writing, alphaPtr));
     tmp<volScalarField> tgd(strainRate());
-    tmp<volScalarField> tw
-    (
-        alphaPtr ? phaseWeight(*alphaPtr) : tmp<volScalarField>()
-    );
 
     // nThetaIter solves a time step: interFoam corrects the mixture after
     // each alpha sub-step (4 calls a step in the tutorials), and the calls
@@ -1501,6 +1475,11 @@ void Foam::viscosityModels::granularEKT::correct()
     {
         solvedTimeIndex_ = runTime.timeIndex();
     }
+    // The phase's weight, only when Theta is solved
+    tmp<volScalarField> tw
+    (
+        (solve && alphaPtr) ? phaseWeight(*alphaPtr) : tmp<volScalarField>()
+    );
     for (label k = 0; solve && k < nThetaIter_; ++k)
     {
         updateState(tP(), tgd());

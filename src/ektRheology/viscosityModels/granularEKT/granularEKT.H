@@ -301,8 +301,8 @@ class granularEKT
             const volScalarField* alphaPtr = nullptr
         ) const;
 
-        //- The phase fraction in a phase (FatalError naming the field when
-        //- it does not exist), nullptr single-phase
+        //- The phase fraction in a phase (granularMuI::requirePhaseAlpha),
+        //- nullptr single-phase
         const volScalarField* phaseAlpha() const;
 
         //- The weight of the phase's Theta equation: alpha where alpha >

@@ -372,24 +372,18 @@ void Foam::viscosityModels::granularMuI::warnFlooredPressure() const
 }
 
 
-const Foam::volScalarField*
-Foam::viscosityModels::granularMuI::lookupPhaseAlpha() const
+const Foam::volScalarField&
+Foam::viscosityModels::granularMuI::requirePhaseAlpha() const
 {
-    if (rheology_.interface() != granularRheology::interfaceType::alphaWeighted)
-    {
-        return nullptr;
-    }
     const fvMesh& mesh = U_.mesh();
     const word& aName = rheology_.alphaName();
     const volScalarField* aPtr = mesh.findObject<volScalarField>(aName);
     if (!aPtr)
     {
-        // granularMuI and granularEKT (whose base constructor comes here)
         FatalErrorInFunction
             << "The granular viscosity " << name_ << " (granularMuI,"
-            << " granularEKT): interface alphaWeighted needs the"
-            << " granular phase fraction '" << aName << "' (entry"
-            << " 'alphaField' of " << granularRheology::coeffsName
+            << " granularEKT) needs the granular phase fraction '" << aName
+            << "' (entry 'alphaField' of " << granularRheology::coeffsName
             << ", default alpha.<phase>), and there is no such field; legal:"
             << " one of the solver's phase fractions "
             << ektIO::words
@@ -402,7 +396,18 @@ Foam::viscosityModels::granularMuI::lookupPhaseAlpha() const
             << " (a phase of interFoam)" << nl
             << exit(FatalError);
     }
-    return aPtr;
+    return *aPtr;
+}
+
+
+const Foam::volScalarField*
+Foam::viscosityModels::granularMuI::lookupPhaseAlpha() const
+{
+    if (rheology_.interface() != granularRheology::interfaceType::alphaWeighted)
+    {
+        return nullptr;
+    }
+    return &requirePhaseAlpha();
 }
 
 

@@ -336,8 +336,13 @@ protected:
         //- zones (docs/rest.md)
         void checkMomentumPredictor(const scalar coNu);
 
-        //- The granular phase fraction with interface alphaWeighted
-        //- (FatalError when it does not exist), else nullptr
+        //- The granular phase fraction (alphaField, default alpha.<phase>):
+        //- FatalError naming it and the solver's phase fractions when it
+        //- does not exist
+        const volScalarField& requirePhaseAlpha() const;
+
+        //- The granular phase fraction with interface alphaWeighted, else
+        //- nullptr
         const volScalarField* lookupPhaseAlpha() const;
 
         //- Calculate and return the laminar viscosity (fills the optional

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from ektfoam import cli
+from ektfoam.non_local.layers import NoSteadyFlow
 from ektfoam.cases.runner import diagnose
 from ektfoam.model import EKT
 
@@ -119,6 +120,12 @@ def _makes_then_fails(exc: BaseException):
         (args.output / "sub" / "half.json").write_text("{")
         raise exc
     return run
+
+
+def test_no_steady_flow_is_an_answer_not_an_internal_error():
+    """A layer below h_stop has no steady flow: the physics' answer, said as it is (exit 1)."""
+    code, line = cli._one_line(NoSteadyFlow("h = 3.2 d: the depth is below h_stop = 3.6 d", "below_hstop"))
+    assert code == 1 and line == "h = 3.2 d: the depth is below h_stop = 3.6 d"
 
 
 @pytest.mark.parametrize("exc,code,fragment", [

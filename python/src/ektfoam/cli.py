@@ -226,6 +226,7 @@ def _remove(paths: list[Path]) -> None:
 def _one_line(exc: BaseException) -> tuple[int, str]:
     """(exit code, one-line message): 2 for bad input, 1 for a failed run or an internal error."""
     from .cases.runner import CaseError
+    from .non_local.layers import NoSteadyFlow
 
     if isinstance(exc, KeyboardInterrupt):
         return 1, "interrupted"
@@ -236,6 +237,8 @@ def _one_line(exc: BaseException) -> tuple[int, str]:
     if isinstance(exc, (CommandError, ValueError, OSError)):
         return 2, first
     if isinstance(exc, CaseError):
+        return 1, first
+    if isinstance(exc, NoSteadyFlow):  # the physics' answer (a layer below h_stop), said in words
         return 1, first
     if isinstance(exc, ImportError):
         return 1, f"{first} (install the missing package; see README)"

@@ -264,18 +264,40 @@ def _range(v: np.ndarray) -> tuple[float, float]:
     return (float(v.min()), float(v.max())) if v.size else (math.nan, math.nan)
 
 
-def rest_history(case: str | Path, *, axisymmetric: bool | None = None, **options: Any) -> RestHistory:
-    """:func:`rest_state` at every written time after 0 that has ``alpha.granular``, ``U`` and ``p``."""
+def rest_history(
+    case: str | Path,
+    *,
+    axisymmetric: bool | None = None,
+    H0: float | None = None,
+    g: float | None = None,
+    **options: Any,
+) -> RestHistory:
+    """:func:`rest_state` at every written time after 0 that has ``alpha.granular``, ``U`` and ``p``.
+
+    A column collapse takes its scales from ``constant/column`` and gravity from ``constant/g``
+    (along -y). Another scene passes its own: ``H0`` [m], the height of the velocity and time
+    scales ``sqrt(g H0)`` and ``sqrt(H0/g)``, and ``g`` [m/s2], the part of gravity normal to the
+    bed (-y), which the grains above a cell weigh with (the slope release:
+    :mod:`.slope_release`, gravity tilted in the frame of the plane).
+    """
     from foamlib import FoamCase
 
-    from .column_collapse import read_column
-
     case = Path(case)
-    col = read_column(case)
-    axis = col.geometry == "axisymmetric" if axisymmetric is None else axisymmetric
+    if H0 is None:
+        from .column_collapse import read_column
+
+        col = read_column(case)
+        axis = col.geometry == "axisymmetric" if axisymmetric is None else axisymmetric
+        g = float(-gravity(case)[1]) if g is None else g
+        H0, time_scale = col.H0, col.time_scale
+    else:
+        axis = bool(axisymmetric)
+        g = float(-gravity(case)[1]) if g is None else g
+        if not (H0 > 0 and g > 0):
+            raise ValueError(f"{case}: H0 = {H0!r} m and g = {g!r} m/s2 must be > 0")
+        time_scale = math.sqrt(H0 / g)
     C = cell_centres(case, "0")
     rho = granular_density(case)
-    g = float(-gravity(case)[1])
     states = []
     for t in FoamCase(case):
         if float(t.name) <= 0 or not all((case / t.name / f).is_file() for f in (PHASE, "U", "p")):
@@ -283,7 +305,7 @@ def rest_history(case: str | Path, *, axisymmetric: bool | None = None, **option
         states.append(rest_state(case, t.name, C=C, rho=rho, g=g, axisymmetric=axis, **options))
     if len(states) < 2:
         raise FileNotFoundError(f"{case}: fewer than two written times with {PHASE}, U and p; run the solver")
-    return RestHistory(case, states, math.sqrt(g * col.H0), col.time_scale, axis)
+    return RestHistory(case, states, math.sqrt(g * H0), time_scale, axis)
 
 
 def pressure_band(mu_s: float | None, axisymmetric: bool = False, weight: float = 0.15) -> tuple[float, float]:

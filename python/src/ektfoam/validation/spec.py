@@ -17,6 +17,7 @@ KINDS: dict[str, str] = {
     "nonLocalHstop": "ektfoam.validation.nonlocal_hstop",
     "nonLocalCouette": "ektfoam.validation.nonlocal_couette",
     "sidewallChute": "ektfoam.validation.sidewall_chute",
+    "slopeRelease": "ektfoam.validation.slope_release",
 }
 
 

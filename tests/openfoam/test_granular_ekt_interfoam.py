@@ -85,12 +85,12 @@ def test_layer_under_air_second_angle_and_depth(openfoam, tmp_path, record_prope
 
 
 def test_hstop_under_air(openfoam, tmp_path, record_property):
-    """tutorials/nonLocal/hstop -air. At 22 deg (h_stop 7.1 d) the thin layer stops under air as it
-    does alone (ratio 2.5e-4; single phase 5.6e-5) and the thick one flows (factor 1.16 of Python).
-    At 25 deg (h_stop 1.6 d) the thick layer flows (factor 1.02) but the thin one, 1.46 d deep,
-    settles to a creep of 2.5e-5 m/s, 5.9e-3 of the thick layer's speed, not to the Theta floor
-    (single phase: 2e-7, 3.4e-5): the Allrun's validation reports that row as failed, and this
-    test asserts what holds (docs/non-local.md, "Under a free surface": open)."""
+    """tutorials/nonLocal/hstop -air: every row of its validation. At 22 deg (h_stop 7.1 d) the thin
+    layer stops under air as it does alone and the thick one flows; at 25 deg (h_stop 1.6 d) the thin
+    layer, 1.46 d deep on 32 cells under 8 of air, stops too (thin / thick <= 1e-3) only because the
+    phase's strain rate ignores the air's velocity on the interface faces (interfaceStrain phase):
+    with the mixture's gradient the interface's spurious currents shear its top cell and it creeps at
+    5.9e-3 of the thick layer's speed (docs/non-local.md, "Under a free surface")."""
     root = tmp_path / "nonLocal"
     for name in ("inclinedPlaneAir", "hstop"):
         shutil.copytree(REPO / "tutorials" / "nonLocal" / name, root / name,
@@ -99,15 +99,15 @@ def test_hstop_under_air(openfoam, tmp_path, record_property):
     print(proc.stdout[-3000:])
     assert "ektfoam validate . (nonLocalHstop)" in proc.stdout, proc.stdout[-4000:] + proc.stderr[-2000:]
     assert (root / "hstop" / "run_25_0.9" / "log.granularInterFoam").is_file()
+    assert "interfaceStrain phase" in (root / "hstop" / "run_25_0.9" / "log.granularInterFoam").read_text()
     rows = {r["quantity"]: r for r in json.loads((root / "hstop" / "validation" / "results.json").read_text())}
     record_property("checks", list(rows.values()))
-    for q in ("22 deg: h_stop [d]", "22 deg: u_mean(0.9 h_stop) / u_mean(1.1 h_stop)",
-              "22 deg: u_mean(1.1 h_stop) vs Python", "25 deg: h_stop [d]", "25 deg: u_mean(1.1 h_stop) vs Python"):
-        assert rows[q]["passed"], rows[q]
-    assert rows["22 deg: u_mean(0.9 h_stop) / u_mean(1.1 h_stop)"]["error"] <= 1e-3
-    thin25 = rows["25 deg: u_mean(0.9 h_stop) / u_mean(1.1 h_stop)"]
-    print(f"25 deg under air: thin / thick = {thin25['error']:.2e} (not at the Theta floor: open)")
-    assert thin25["simulated"] < 0.05 * thin25["reference"]        # slowed 20-fold at least: it does not flow
+    assert all(r["passed"] for r in rows.values()), [r for r in rows.values() if not r["passed"]]
+    assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-2000:]
+    for angle in (22, 25):
+        thin = rows[f"{angle} deg: u_mean(0.9 h_stop) / u_mean(1.1 h_stop)"]
+        print(f"{angle} deg under air: thin / thick = {thin['error']:.2e}")
+        assert thin["error"] <= 1e-3, thin
 
 
 # --- parallel and restart -------------------------------------------------------------------------
@@ -210,8 +210,11 @@ ATM_THETA = """    atmosphere
          "        alphaField alpha.grains;",
          ["needs the granular phase fraction 'alpha.grains'", "(entry 'alphaField' of granularMuICoeffs",
           "legal: one of the solver's phase fractions (alpha.air alpha.granular)"]),
+        ("constant/transportProperties", "        interfaceStrain phase;", "        interfaceStrain air;",
+         ["Entry 'interfaceStrain'", "= air is not legal", "legal interfaceStrain is one of (mixture phase)"]),
     ],
-    ids=["JohnsonJackson on the atmosphere", "fixedValue on the atmosphere", "no such phase fraction"],
+    ids=["JohnsonJackson on the atmosphere", "fixedValue on the atmosphere", "no such phase fraction",
+         "misspelt interfaceStrain"],
 )
 def test_bad_input_is_one_clear_line(openfoam, tmp_path, file, old, new, fragments):
     c = _copy(tmp_path / "inclinedPlaneAir")

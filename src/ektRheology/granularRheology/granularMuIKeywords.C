@@ -302,6 +302,18 @@ Foam::granularRheology::keywordReference()
             " terms (off: quasi-steady Theta)",
             "`on`, `off`",
             "`on`"
+        },
+        {
+            "interfaceStrain",
+            "granularEKT in a phase of interFoam (in granularEKTCoeffs): the"
+            " strain rate of the cells on either side of the interface."
+            " `phase`: a face between a granular cell (alpha >= 1/2) and an"
+            " air cell carries the granular cell's velocity (zero shear"
+            " across the free surface), so the air's spurious currents do"
+            " not shear the phase's top cell; `mixture`: the solver's"
+            " velocity on both sides (Gauss linear). Ignored single-phase",
+            "`phase`, `mixture`",
+            "`phase`"
         }
     });
 

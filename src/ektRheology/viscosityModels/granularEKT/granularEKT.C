@@ -88,7 +88,7 @@ namespace
         "viscosityModel",
         "granularEKT",
         {"Theta", "ThetaMin", "nuEffMax", "nThetaIter", "conduction",
-         "ddtTheta"}
+         "ddtTheta", "interfaceStrain"}
     );
 
     // The names a table of OpenFOAM's run-time selection knows, sorted
@@ -712,6 +712,23 @@ void Foam::viscosityModels::granularEKT::readEKTCoeffs
     (
         coeffs, "ddtTheta", true, "the transient and convection terms"
     );
+    // Only a phase has an interface; the entry is legal (and ignored)
+    // single-phase, so that one transportProperties serves both
+    const word strain = ektIO::getWordOrDefault
+    (
+        coeffs, "interfaceStrain", "phase",
+        "the strain rate at the interface (phase | mixture)"
+    );
+    if (strain != "phase" && strain != "mixture")
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Entry 'interfaceStrain' (the strain rate at the interface of"
+            << " a phase) = " << strain << " is not legal: legal"
+            << " interfaceStrain is one of (mixture phase)" << nl
+            << "    in dictionary " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+    phaseStrain_ = (strain == "phase");
     closures_.reset(new ektNonLocal(*theory));
 
     const ektNonLocal& c = *closures_;
@@ -731,7 +748,10 @@ void Foam::viscosityModels::granularEKT::readEKTCoeffs
         << ", ThetaMin " << ThetaMin_ << " m2/s2, nuEffMax " << nuEffMax_
         << " m2/s, nThetaIter " << nThetaIter_ << ", conduction "
         << (conduction_ ? "on" : "off") << ", ddtTheta "
-        << (ddtTheta_ ? "on" : "off") << nl
+        << (ddtTheta_ ? "on" : "off")
+        << (inPhase_ ? (phaseStrain_ ? ", interfaceStrain phase"
+                                     : ", interfaceStrain mixture") : "")
+        << nl
         << "    c1 " << c.c1() << " c2 " << c.c2() << " c3 " << c.c3()
         << " c4 " << c.c4() << " (M " << c.M() << "), K " << c.K()
         << ", R " << c.R() << endl;
@@ -864,6 +884,95 @@ Foam::viscosityModels::granularEKT::phaseWeight
     // processor and cyclic patches: the neighbours' weights
     w.correctBoundaryConditions();
     return tw;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::viscosityModels::granularEKT::granularStrainRate
+(
+    const volScalarField* alphaPtr
+) const
+{
+    if (!alphaPtr || !phaseStrain_)
+    {
+        return strainRate();
+    }
+    // Measured (docs/non-local.md, the 25 deg thin layer under air): the
+    // interface's spurious currents (1e-4 m/s in the air cells) enter the
+    // top granular cell's Gauss gradient through the linear face value and
+    // give it ten times the strain rate of the cell below; that production
+    // keeps Theta four decades above the floor in a layer below h_stop.
+    // Here each face between a granular and an air cell carries the
+    // granular cell's velocity (zero shear across the free surface, the 1D
+    // reference's condition): the Gauss sum of both cells is corrected by
+    // Sf (U_granular - U_f)/V, U_f the weighted interpolate of Gauss linear
+    const fvMesh& mesh = U_.mesh();
+    const volScalarField& alpha = *alphaPtr;
+    tmp<volTensorField> tgradU(fvc::grad(U_));
+    volTensorField& gradU = tgradU.ref();
+
+    const scalarField& a = alpha.primitiveField();
+    const vectorField& Uc = U_.primitiveField();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const surfaceScalarField& w = mesh.weights();
+    const surfaceVectorField& Sf = mesh.Sf();
+    const scalarField& V = mesh.V();
+    tensorField& G = gradU.primitiveFieldRef();
+
+    auto granular = [](const scalar x) { return x >= 0.5; };
+
+    forAll(own, facei)
+    {
+        const label o = own[facei];
+        const label n = nei[facei];
+        const bool go = granular(a[o]);
+        if (go == granular(a[n]))
+        {
+            continue;
+        }
+        const vector Uf = w[facei]*Uc[o] + (1 - w[facei])*Uc[n];
+        const vector dU = (go ? Uc[o] : Uc[n]) - Uf;
+        const tensor dF = Sf[facei]*dU;
+        G[o] += dF/V[o];
+        G[n] -= dF/V[n];
+    }
+    // The same across processor (and cyclic) faces, with the neighbour's
+    // alpha and U: parallel = serial
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& fp = mesh.boundary()[patchi];
+        if (!fp.coupled())
+        {
+            continue;
+        }
+        const scalarField an
+        (
+            alpha.boundaryField()[patchi].patchNeighbourField()
+        );
+        const vectorField Un(U_.boundaryField()[patchi].patchNeighbourField());
+        const scalarField& wp = w.boundaryField()[patchi];
+        const vectorField& Sp = Sf.boundaryField()[patchi];
+        const labelUList& fc = fp.faceCells();
+        forAll(fc, i)
+        {
+            const label o = fc[i];
+            const bool go = granular(a[o]);
+            if (go == granular(an[i]))
+            {
+                continue;
+            }
+            const vector Uf = wp[i]*Uc[o] + (1 - wp[i])*Un[i];
+            G[o] += Sp[i]*((go ? Uc[o] : Un[i]) - Uf)/V[o];
+        }
+    }
+
+    tmp<volScalarField> tgd(sqrt(2.0)*mag(symm(gradU)));
+    volScalarField& gd = tgd.ref();
+    // the boundary values (walls: the snGrad-corrected gradient) stay the
+    // solver's; processor and cyclic patches take the neighbours' cells
+    gd.correctBoundaryConditions();
+    return tgd;
 }
 
 
@@ -1427,7 +1536,8 @@ Foam::viscosityModels::granularEKT::granularEKT
         viscosityProperties.parent().found("phases", keyType::LITERAL)
     ),
     phaseName_(viscosityProperties.dictName()),
-    solvedTimeIndex_(-1)
+    solvedTimeIndex_(-1),
+    phaseStrain_(true)
 {
     if (Theta_.dimensions() != sqr(dimVelocity))
     {
@@ -1445,7 +1555,7 @@ Foam::viscosityModels::granularEKT::granularEKT
 
     const volScalarField* alphaPtr = phaseAlpha();
     tmp<volScalarField> tP(reducedPressure());
-    tmp<volScalarField> tgd(strainRate());
+    tmp<volScalarField> tgd(granularStrainRate(alphaPtr));
     updateState(tP(), tgd());
     updateNu(tP(), alphaPtr);
     updateFields(tP(), tgd());
@@ -1460,7 +1570,7 @@ void Foam::viscosityModels::granularEKT::correct()
     const bool writing = runTime.writeTime();
     const volScalarField* alphaPtr = phaseAlpha();
     tmp<volScalarField> tP(reducedPressure(writing, alphaPtr));
-    tmp<volScalarField> tgd(strainRate());
+    tmp<volScalarField> tgd(granularStrainRate(alphaPtr));
 
     // nThetaIter solves a time step: interFoam corrects the mixture after
     // each alpha sub-step (4 calls a step in the tutorials), and the calls

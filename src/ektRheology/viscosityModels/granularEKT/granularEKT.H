@@ -165,6 +165,7 @@ Usage
             nThetaIter  1;      // Theta solves per time step (default 1)
             conduction  on;     // on | off: local balance only (default on)
             ddtTheta    on;     // off: no transient/convection term
+            interfaceStrain phase; // in a phase: phase | mixture (default phase)
         }
     \endverbatim
     0/Theta: a volScalarField [0 2 -2 0 0 0 0], e.g. internalField uniform
@@ -236,8 +237,24 @@ class granularEKT
         //- Time index of the last Theta solve (nThetaIter solves a step)
         label solvedTimeIndex_;
 
+        //- The strain rate at the interface, in a phase: phase (a face
+        //- between a granular cell, alpha >= 1/2, and an air cell carries
+        //- the granular cell's velocity: the zero-stress free surface) or
+        //- mixture (the solver's velocity on both sides)
+        bool phaseStrain_;
+
 
     // Private Member Functions
+
+        //- gammaDot = sqrt(2)|symm(grad U)|, in a phase with interfaceStrain
+        //- phase: the gradient of the cells on either side of an interface
+        //- face (alpha >= 1/2 on one side only) takes the granular cell's
+        //- velocity on that face instead of the linear interpolate, so that
+        //- the air's spurious currents do not shear the phase's top cell
+        tmp<volScalarField> granularStrainRate
+        (
+            const volScalarField* alphaPtr
+        ) const;
 
         //- The model's dictionary, after the checks that come before
         //- granularMuI reads it (in the base's initialiser, so that

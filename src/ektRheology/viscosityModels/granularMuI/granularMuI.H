@@ -192,6 +192,7 @@ Usage
         nThetaIter | granularEKT (in granularEKTCoeffs): Theta solves per time step | integer 1 ... 100 | 1
         conduction | granularEKT (in granularEKTCoeffs): the conduction term of the Theta equation | on, off | on
         ddtTheta | granularEKT (in granularEKTCoeffs): the transient and convection terms (off: quasi-steady Theta) | on, off | on
+        interfaceStrain | granularEKT in a phase of interFoam (in granularEKTCoeffs): the strain rate of the cells on either side of the interface. phase: a face between a granular cell (alpha >= 1/2) and an air cell carries the granular cell's velocity (zero shear across the free surface), so the air's spurious currents do not shear the phase's top cell; mixture: the solver's velocity on both sides (Gauss linear). Ignored single-phase | phase, mixture | phase
     \endtable
     Dimensional quantities accept plain SI numbers or dimensioned entries
     ("d [0 1 0 0 0 0 0] 1e-3"); other dimensions are an error.  The

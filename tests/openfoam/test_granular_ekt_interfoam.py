@@ -7,8 +7,9 @@ the layer of tutorials/nonLocal/inclinedPlane under a layer of air (granularInte
   0.20 %, 0.51 %, 1.1e-4, closer than the single-phase tutorial's 0.14 %, 0.86 %, 5.2e-4 in Theta
   and nu: its top cells carry almost no pressure, docs/non-local.md);
 - tutorials/nonLocal/hstop with -air: at 22 deg a layer 0.9 h_stop deep under air stops (creep,
-  below 1e-3 of the 1.1 h_stop layer's speed) and the 1.1 h_stop one flows; at 25 deg the thick
-  one flows and the thin one (1.46 d) creeps at 5.9e-3 of its speed (open);
+  below 1e-3 of the 1.1 h_stop layer's speed) and the 1.1 h_stop one flows; at 25 deg the thin
+  one (1.46 d) stops too (4.9e-4) with the phase's interface strain rate (interfaceStrain phase;
+  the mixture's crept at 6.4e-3);
 - parallel (mpirun -np 2, the processor boundary across the layer) = serial to 1e-8 in the layer
   (measured 1e-11 in U, 5e-11 in Theta) and to 1e-7 in the air (its own momentum, viscosity
   1.5e-5 m2/s: 7e-9 in U), and a run stopped and restarted = the uninterrupted run to 1e-8
@@ -16,7 +17,8 @@ the layer of tutorials/nonLocal/inclinedPlane under a layer of air (granularInte
   by the transient; before the Johnson-Jackson conditions wrote their coefficients, 4e-5), on a
   0.3 s transient from rest with the linear solvers converged to 1e-14;
 - bad input: a Theta condition on the atmosphere other than zeroGradient / inletOutlet, a phase
-  fraction that does not exist: one clear line each, before the time loop.
+  fraction that does not exist, a misspelt interfaceStrain: one clear line each, before the time
+  loop.
 """
 from __future__ import annotations
 

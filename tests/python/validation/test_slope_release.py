@@ -31,7 +31,8 @@ def test_tail_of_a_deposit_drawn_by_hand():
     front) is all 2 mm."""
     x = (np.arange(40) + 0.5) * 0.5e-3
     h = np.where(x < 10e-3, 2e-3, np.clip(2e-3 * (12e-3 - x) / 2e-3, 0, None))
-    front, tail = sr.tail_of(x, h, 0.36e-3, (0.3, 0.7))
+    rear, front, tail = sr.tail_of(x, h, 0.36e-3, (0.3, 0.7))
+    assert rear == 0.0
     assert front == pytest.approx(12e-3 - 0.36e-3, rel=1e-12)  # linear between columns on a linear snout
     assert tail == pytest.approx(2e-3, rel=1e-12)
 
@@ -42,9 +43,21 @@ def test_tail_is_the_median_over_its_range_not_the_back_wall_heap():
     lies 0.9 of the way, at 15.2 mm."""
     x = (np.arange(40) + 0.5) * 0.5e-3
     h = np.where(x < 3e-3, 5e-3, np.where(x < 15e-3, 1e-3, 0.0))
-    front, tail = sr.tail_of(x, h, 1e-4, (0.3, 0.7))
-    assert front == pytest.approx(15.2e-3, rel=1e-12)
+    rear, front, tail = sr.tail_of(x, h, 1e-4, (0.3, 0.7))
+    assert rear == 0.0 and front == pytest.approx(15.2e-3, rel=1e-12)
     assert tail == pytest.approx(1e-3)
+
+
+def test_a_deposit_that_slid_away_from_the_back_wall():
+    """Grains 1 mm thick from x = 5 mm to the far wall (20 mm): the rear at 5 mm (interpolated at
+    h_front = 0.5 mm between the columns at 4.75 and 5.25 mm), the front the last column (the far
+    wall reached), the tail 1 mm; nothing above h_front: no deposit."""
+    x = (np.arange(40) + 0.5) * 0.5e-3
+    h = np.where(x > 5e-3, 1e-3, 0.0)
+    rear, front, tail = sr.tail_of(x, h, 0.5e-3, (0.3, 0.7))
+    assert rear == pytest.approx(5e-3, rel=1e-12) and front == x[-1] and tail == 1e-3
+    rear, front, tail = sr.tail_of(x, np.zeros_like(x), 0.5e-3, (0.3, 0.7))
+    assert math.isnan(rear) and math.isnan(front) and tail == 0.0
 
 
 def test_exponent_of_a_power_law_and_of_a_deposit_at_rest(tmp_path):
@@ -53,7 +66,7 @@ def test_exponent_of_a_power_law_and_of_a_deposit_at_rest(tmp_path):
     x = np.zeros(1)
 
     def deposit(tail):
-        return sr.SlopeDeposit(rel, "granularMuI", t, x, [x] * t.size, np.ones_like(t), tail, (0.3, 0.7))
+        return sr.SlopeDeposit(rel, "granularMuI", t, x, [x] * t.size, np.zeros_like(t), np.ones_like(t), tail, (0.3, 0.7))
 
     assert deposit(2e-3 * t ** (-2.0 / 3.0)).exponent(0.5) == pytest.approx(2.0 / 3.0, rel=1e-10)
     assert deposit(np.full_like(t, 3.6e-3)).exponent(0.5) == pytest.approx(0.0, abs=1e-12)

@@ -110,18 +110,27 @@ def granular_model(case: str | Path) -> str:
     return str(sub["transportModel"])
 
 
-def tail_of(x: np.ndarray, h: np.ndarray, h_front: float, tail_range: tuple[float, float]) -> tuple[float, float]:
-    """(front [m], tail thickness [m]) of one profile: the front where ``h`` first falls below
-    ``h_front`` from the back wall, the tail thickness the median ``h`` over ``tail_range`` of
-    ``[0, front]`` (at least one cell column)."""
+def tail_of(
+    x: np.ndarray, h: np.ndarray, h_front: float, tail_range: tuple[float, float]
+) -> tuple[float, float, float]:
+    """(rear [m], front [m], tail thickness [m]) of one profile. The deposit starts at the first
+    column with ``h >= h_front`` (the back wall, unless the grains have slid away from it) and
+    ends where ``h`` first falls below ``h_front`` after it (the far wall's column if it never
+    does); the tail thickness is the median ``h`` over ``tail_range`` of ``[rear, front]`` (at
+    least one cell column). No column above ``h_front``: (nan, nan, 0)."""
     from .column_collapse import front_position
 
-    front = front_position(x, h, h_front)
-    lo, hi = tail_range[0] * front, tail_range[1] * front
+    above = np.nonzero(h >= h_front)[0]
+    if above.size == 0:
+        return math.nan, math.nan, 0.0
+    i = int(above[0])
+    rear = 0.0 if i == 0 else float(x[i - 1] + (h_front - h[i - 1]) / (h[i] - h[i - 1]) * (x[i] - x[i - 1]))
+    front = front_position(x[i:], h[i:], h_front)
+    lo, hi = rear + tail_range[0] * (front - rear), rear + tail_range[1] * (front - rear)
     inside = (x >= lo) & (x <= hi)
     if not inside.any():
         inside = np.abs(x - 0.5 * (lo + hi)) == np.abs(x - 0.5 * (lo + hi)).min()
-    return front, float(np.median(h[inside]))
+    return rear, front, float(np.median(h[inside]))
 
 
 @dataclass
@@ -133,6 +142,7 @@ class SlopeDeposit:
     times: np.ndarray  #: [s]
     x: np.ndarray  #: cell-column centres [m]
     profiles: list[np.ndarray]  #: h(x) [m]
+    rear: np.ndarray  #: [m] where the deposit starts (the back wall unless it slid away)
     front: np.ndarray  #: [m]
     tail: np.ndarray  #: tail thickness [m]
     tail_range: tuple[float, float]
@@ -155,22 +165,31 @@ def analyse(case: str | Path, front_fraction: float = 0.1, tail_range: tuple[flo
     if not (0 <= tail_range[0] < tail_range[1] <= 1):
         raise ValueError(f"{case}: tailRange {tail_range} must be (lo hi) with 0 <= lo < hi <= 1")
     C = cell_centres(case, "0")
-    times, profiles, fronts, tails = [], [], [], []
+    times, profiles, rears, fronts, tails = [], [], [], [], []
     x: np.ndarray | None = None
     for name in _times(case):
         if float(name) <= 0 or not (case / name / PHASE).is_file():
             continue
         x, h = deposit_profile(case, name, C)
-        f, t = tail_of(x, h, front_fraction * rel.h_stop, tail_range)
+        r, f, t = tail_of(x, h, front_fraction * rel.h_stop, tail_range)
         times.append(float(name))
         profiles.append(h)
+        rears.append(r)
         fronts.append(f)
         tails.append(t)
     if len(times) < 2:
         raise FileNotFoundError(f"{case}: fewer than two written times with {PHASE}; run the solver")
     assert x is not None
     return SlopeDeposit(
-        rel, granular_model(case), np.array(times), x, profiles, np.array(fronts), np.array(tails), tail_range
+        rel,
+        granular_model(case),
+        np.array(times),
+        x,
+        profiles,
+        np.array(rears),
+        np.array(fronts),
+        np.array(tails),
+        tail_range,
     )
 
 
@@ -229,7 +248,8 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
                 tol["tailBand"],
                 unit="d",
                 note=f"median h over {dep.tail_range[0]:g} .. {dep.tail_range[1]:g} of the deposit (front "
-                f"{dep.front[-1] / rel.h_stop:.3g} h_stop from the back wall); Pouliquen & Forterre 2002's measurement",
+                f"{dep.rear[-1] / rel.h_stop:.3g} .. {dep.front[-1] / rel.h_stop:.3g} h_stop from the back wall); "
+                "Pouliquen & Forterre 2002's measurement",
             )
         )
         checks.append(
@@ -318,9 +338,13 @@ def plot_release(deposits: list[SlopeDeposit], path: Path, labels: list[str] | N
     ax[0].set_title("deposit (dashed: h_stop of non-local EKT)", fontsize=9)
     ax[0].legend(fontsize=7)
     ax[1].axhline(1.0, color="k", lw=0.8, ls="--")
-    t_ref = np.array([dep.times[len(dep.times) // 3], dep.times[-1]]) / deposits[0].release.time_scale
-    h_ref = deposits[0].tail[len(deposits[0].times) // 3] / deposits[0].release.h_stop
-    ax[1].loglog(t_ref, h_ref * (t_ref / t_ref[0]) ** -BAGNOLD_EXPONENT, "k:", lw=0.8, label="t^-2/3 (local kinematic wave)")
+    local = [dep for dep in deposits if dep.model != "granularEKT"]
+    if local:  # the kinematic wave's slope, through the first local curve a third of the way in
+        dep = local[0]
+        k = len(dep.times) // 3
+        t_ref = np.array([dep.times[k], dep.times[-1]]) / dep.release.time_scale
+        h_ref = dep.tail[k] / dep.release.h_stop
+        ax[1].loglog(t_ref, h_ref * (t_ref / t_ref[0]) ** -BAGNOLD_EXPONENT, "k:", lw=0.8, label="t^-2/3 (local kinematic wave)")
     ax[1].set_xlabel(r"$t / \sqrt{h_{stop}/g}$")
     ax[1].set_ylabel(r"tail thickness $/ h_{stop}$")
     ax[1].legend(fontsize=7)
@@ -328,3 +352,29 @@ def plot_release(deposits: list[SlopeDeposit], path: Path, labels: list[str] | N
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
+
+
+def compare(cases: list[str | Path], path: str | Path) -> str:
+    """A table of finished release cases (model, angle, mesh, tail / h_stop at the end and its
+    change over the last half, front, the thinning exponent) and their deposits drawn in one
+    figure at ``path``. ``python -m ektfoam.validation.slope_release OUT.png CASE [CASE ...]``."""
+    deps = [analyse(c) for c in cases]
+    rows = ["case                      model        theta  cells/h_stop  tail/h_stop  last-half change  front/h_stop  -dln h/dln t"]
+    for c, dep in zip(cases, deps):
+        r = dep.release
+        i0 = _window_start(dep.times, 0.5)
+        rows.append(
+            f"{str(c)[-25:]:<25} {dep.model:<12} {r.theta:5.3g}  {r.h_stop / r.dx:12.3g}  {dep.tail[-1] / r.h_stop:11.4g}"
+            f"  {dep.tail[-1] / dep.tail[i0] - 1:+16.3%}  {dep.front[-1] / r.h_stop:12.4g}  {dep.exponent(0.5):12.3g}"
+        )
+    labels = [f"{Path(c).name}: {d.model}, {d.release.theta:g} deg, {d.release.h_stop / d.release.dx:.3g} cells/h_stop" for c, d in zip(cases, deps)]
+    plot_release(deps, Path(path), labels)
+    return "\n".join(rows)
+
+
+if __name__ == "__main__":  # pragma: no cover - a thin command line over compare()
+    import sys
+
+    if len(sys.argv) < 3:
+        sys.exit("usage: python -m ektfoam.validation.slope_release OUT.png CASE [CASE ...]")
+    print(compare(sys.argv[2:], sys.argv[1]))

@@ -83,7 +83,7 @@ def test_local_model_keeps_thinning(openfoam, tmp_path, record_property):
     proc = _allrun(c, "-local")
     rows = _rows(c / "local" / "validation" / "results.json", record_property)
     assert "granularMuI" in (c / "local" / "log.granularInterFoam").read_text(), proc.stdout[-3000:]
-    thin = rows["local: tail thinning, last 50 %"]
+    thin = rows["local: tail thinning, last 50 % of the free run"]
     print(f"local tail change over the last half: {thin['simulated']:+.3%}; {thin['note']}")
     assert thin["passed"] and thin["simulated"] < -0.01, thin
     assert rows["granular volume"]["passed"], rows["granular volume"]

@@ -87,6 +87,20 @@ def test_lithostatic_layer_at_rest(tmp_path):
     assert s.median_speed == 0.0
 
 
+def test_column_pressure_is_measured_from_the_ambient_air(tmp_path):
+    """A closed box (the slope release): the air's own pressure, different in every column
+    (here 7 Pa times the column index, uniform in height), adds to the grains' weight; the column
+    ratio subtracts p in the lowest air cell above, so a lithostatic layer still reads 1."""
+    case, C = _case(tmp_path)
+    alpha, p = _layer(C, 4)
+    ambient = 7.0 * np.round(C[:, 0] / DX - 0.5)
+    _time(case, "1", alpha, np.zeros((NX * NY, 3)), p + ambient, np.full(NX * NY, 10.0))
+    s = rest.rest_state(case, "1")
+    np.testing.assert_allclose(s.column_p_ratio, 1.0, rtol=1e-12)
+    np.testing.assert_allclose(s.column_s_ratio, 1.0, rtol=1e-12)
+    assert s.deep_nonpositive == 0
+
+
 def test_viscous_normal_stress_enters_the_vertical_stress(tmp_path):
     # v = -k y inside the grains: dv/dy = -k, tau_yy = -2 rho nu k, sigma_yy = p + 2 rho nu k
     case, C = _case(tmp_path)

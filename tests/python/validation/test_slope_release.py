@@ -73,6 +73,20 @@ def test_exponent_of_a_power_law_and_of_a_deposit_at_rest(tmp_path):
     assert math.isnan(deposit(np.zeros_like(t)).exponent(0.5))
 
 
+def test_the_free_run_ends_when_the_front_reaches_the_far_wall(tmp_path):
+    """Lx = 64.8 mm, dx = 0.45 mm: the front within 2 cells (0.9 mm) of the far wall from the 20th
+    of 30 times on; the free run ends at the 19th (index 18), and the exponent is fitted there."""
+    rel = sr.read_release(_release(tmp_path))
+    t = np.linspace(1.0, 8.0, 30)
+    front = np.where(np.arange(30) >= 19, rel.Lx - 0.5 * rel.dx, 0.5 * rel.Lx)
+    tail = np.where(np.arange(30) <= 18, 2e-3 * t ** (-2.0 / 3.0), 1e-3)
+    dep = sr.SlopeDeposit(rel, "granularMuI", t, np.zeros(1), [np.zeros(1)] * 30, np.zeros(30), front, tail, (0.3, 0.7))
+    assert dep.free_end() == 18
+    assert dep.exponent(0.5, dep.free_end()) == pytest.approx(2.0 / 3.0, rel=1e-10)
+    never = sr.SlopeDeposit(rel, "granularMuI", t, np.zeros(1), [np.zeros(1)] * 30, np.zeros(30), 0 * front, tail, (0.3, 0.7))
+    assert never.free_end() == 29
+
+
 def test_read_release_and_its_errors(tmp_path):
     rel = sr.read_release(_release(tmp_path))
     assert rel.g_normal == pytest.approx(9.81 * math.cos(math.radians(23)), rel=1e-14)

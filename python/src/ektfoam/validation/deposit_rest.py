@@ -233,8 +233,14 @@ def rest_state(
     h = grid.sum(axis=1)
     cols = h >= column_cells * h_cell
     weight = 0.5 * rho * g * h[cols]
-    mean_p = (grid * pgrid).sum(axis=1)[cols] / h[cols]
-    mean_s = (grid * sgrid).sum(axis=1)[cols] / h[cols]
+    # The ambient pressure over each column, p in the lowest cell of the air above it: about 0
+    # under an open atmosphere, the air's own hydrostatic pressure along the plane in a closed
+    # box (the slope release); the weight of the grains is what the column carries above it
+    open_above = np.flip(np.cumprod(np.flip(on_grid(air.astype(float)) > 0.5, axis=1), axis=1), axis=1).astype(bool)
+    k = np.argmax(open_above, axis=1)
+    p_amb = np.where(open_above.any(axis=1), pgrid[np.arange(xs.size), k], 0.0)[:, None]
+    mean_p = (grid * (pgrid - p_amb)).sum(axis=1)[cols] / h[cols]
+    mean_s = (grid * (sgrid - p_amb)).sum(axis=1)[cols] / h[cols]
     col_ratio = mean_p / weight
     s_ratio = mean_s / weight
     return RestState(

@@ -147,10 +147,19 @@ class SlopeDeposit:
     tail: np.ndarray  #: tail thickness [m]
     tail_range: tuple[float, float]
 
-    def exponent(self, window: float) -> float:
-        """``-d ln h_tail / d ln t`` fitted over the last ``window`` of the run."""
-        i0 = _window_start(self.times, window)
-        t, h = self.times[i0:], self.tail[i0:]
+    def free_end(self, cells: float = 2.0) -> int:
+        """Index of the last time before the front comes within ``cells`` of the far wall (the
+        last time if it never does)."""
+        r = self.release
+        at_wall = np.nonzero(r.Lx - self.front < cells * r.dx)[0]
+        return int(at_wall[0]) - 1 if at_wall.size and at_wall[0] > 0 else self.times.size - 1
+
+    def exponent(self, window: float, end: int | None = None) -> float:
+        """``-d ln h_tail / d ln t`` fitted over the last ``window`` of the run up to the time
+        index ``end`` (default the last)."""
+        end = self.times.size - 1 if end is None else end
+        i0 = _window_start(self.times[: end + 1], window)
+        t, h = self.times[i0 : end + 1], self.tail[i0 : end + 1]
         if t.size < 2 or np.any(h <= 0):
             return math.nan
         return float(-np.polyfit(np.log(t), np.log(h), 1)[0])
@@ -272,32 +281,39 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
             mu_s=None,
         )
         rest.plot_rest([(case.resolve().name, hist)], outdir / "rest.png")
-    else:
-        n = dep.exponent(window)
+        gap = float((rel.Lx - dep.front[-1]) / rel.dx)
         checks.append(
             Check(
-                f"local: tail thinning, last {100 * window:.3g} %",
+                "front to far wall",
+                gap,
+                2.0,
+                0.0 if gap >= 2 else 1.0,
+                0.5,
+                unit="cells",
+                note="the front must not reach the far wall (raise runLength)",
+            )
+        )
+    else:
+        # A local layer never stops here: the far wall ends the free thinning, so the thinning is
+        # measured over the last half of the time before the front reaches it
+        end = dep.free_end()
+        t_end = dep.times[end]
+        i0 = _window_start(dep.times[: end + 1], window)
+        change = float(dep.tail[end] / dep.tail[i0] - 1)
+        n = dep.exponent(window, end)
+        hit = "" if end == dep.times.size - 1 else f", before the front reaches the far wall at {t_end / rel.time_scale:.4g}"
+        checks.append(
+            Check(
+                f"local: tail thinning, last {100 * window:.3g} % of the free run",
                 change,
                 -tol["steady"],
                 0.0 if change < -tol["steady"] else 1.0,
                 0.5,
-                note=f"{when}: the local layer flows at any thickness on this slope (tail "
-                f"{dep.tail[-1] / rel.h_stop:.3g} h_stop, falling as t^-{n:.3g}; a Bagnold layer's "
-                f"kinematic wave: t^-{BAGNOLD_EXPONENT:.3g})",
+                note=f"t = {dep.times[i0] / rel.time_scale:.4g} .. {t_end / rel.time_scale:.4g} sqrt(h_stop/g){hit}: "
+                f"the local layer flows at any thickness on this slope (tail {dep.tail[end] / rel.h_stop:.3g} h_stop, "
+                f"falling as t^-{n:.3g}; a Bagnold layer's kinematic wave: t^-{BAGNOLD_EXPONENT:.3g})",
             )
         )
-    gap = float((rel.Lx - dep.front[-1]) / rel.dx)
-    checks.append(
-        Check(
-            "front to far wall",
-            gap,
-            2.0,
-            0.0 if gap >= 2 else 1.0,
-            0.5,
-            unit="cells",
-            note="the front must not reach the far wall (raise runLength)",
-        )
-    )
     _tv, V = volume_history(solver_log(case))
     V0 = rel.L0 * rel.H0 * rel.dx
     checks.append(
@@ -365,7 +381,8 @@ def compare(cases: list[str | Path], path: str | Path) -> str:
         i0 = _window_start(dep.times, 0.5)
         rows.append(
             f"{str(c)[-25:]:<25} {dep.model:<12} {r.theta:5.3g}  {r.h_stop / r.dx:12.3g}  {dep.tail[-1] / r.h_stop:11.4g}"
-            f"  {dep.tail[-1] / dep.tail[i0] - 1:+16.3%}  {dep.front[-1] / r.h_stop:12.4g}  {dep.exponent(0.5):12.3g}"
+            f"  {dep.tail[-1] / dep.tail[i0] - 1:+16.3%}  {dep.front[-1] / r.h_stop:12.4g}"
+            f"  {dep.exponent(0.5, None if dep.model == 'granularEKT' else dep.free_end()):12.3g}"
         )
     labels = [f"{Path(c).name}: {d.model}, {d.release.theta:g} deg, {d.release.h_stop / d.release.dx:.3g} cells/h_stop" for c, d in zip(cases, deps)]
     plot_release(deps, Path(path), labels)

@@ -1,13 +1,14 @@
 """A mass released on a slope (issue 23): tutorials/nonLocal/slopeRelease, granularEKT as the
 granular phase of granularInterFoam on a Johnson-Jackson base, at the CI size of 4 cells across
-h_stop (23 deg, h_stop 3.59 d, the mass 12 x 2 h_stop; 75 s).
+h_stop (23 deg, h_stop 3.59 d, the mass 12 x 2 h_stop, to 200 sqrt(h_stop/g); 45 s).
 
 - the tutorial's own validation: Allrun's h_stop is the closed form of the case's grains and
-  base; the deposit's tail is h_stop thick within 15 % (measured 0.89 h_stop at 4 cells, 0.80
-  at 8 while it still thins slowly: docs/non-local.md, "A mass released on a slope") and steady
-  over the last half; no deep cell at p <= 0; the front stays off the far wall; the volume is
-  conserved. The rest checks of kinetic energy and interior speed fail at every size tried (the
-  interface's spurious currents keep a few surface cells moving): asserted nowhere, said there;
+  base; the deposit's tail is h_stop thick within 15 % (measured 1.137 h_stop at 4 cells, 1.055
+  at 8: docs/non-local.md, "A mass released on a slope") and steady over the last half; no deep
+  cell at p <= 0; the column pressure within 15 % of the grains' weight; the front stays off the
+  far wall; the volume is conserved. The rest checks of kinetic energy and interior speed fail at
+  both sizes (the interface's remaining spurious currents keep a few surface cells moving):
+  asserted nowhere, said there;
 - the local model on the same scene (-local): its tail keeps thinning (the contrast: a local
   layer flows at any thickness on this slope);
 - parallel (mpirun -np 2, the processor cut at Lx/2, which the front crosses at 9 sqrt(h_stop/g))
@@ -69,7 +70,8 @@ def test_deposit_tail_is_h_stop_thick(openfoam, released, record_property):
     log = (released / "log.granularInterFoam").read_text()
     assert "granularEKT" in log and "interfaceStrain phase" in log
     for q in ("h_stop [d]: Allrun's = hstop_linear", "tail thickness / h_stop", "tail change, last 50 %",
-              "deep deposit cells with p <= 0", "front to far wall", "granular volume"):
+              "deep deposit cells with p <= 0", "column pressure / (rho g h/2)", "front to far wall",
+              "granular volume"):
         assert rows[q]["passed"], rows[q]
     tail = rows["tail thickness / h_stop"]
     print(f"slope release, 23 deg, {CELLS} cells/h_stop: tail {tail['simulated']:.4g} d = "

@@ -249,14 +249,15 @@ def wall_distance(case: Path, centres: np.ndarray) -> np.ndarray | None:
 
 
 def _slope_angle(case: Path) -> tuple[float | None, str]:
-    """(theta [deg], where it was read) from constant/slope or constant/inclination, else (None, why)."""
-    for name in ("slope", "inclination"):
+    """(theta [deg], where it was read) from constant/slope, constant/inclination or constant/release
+    (the slope release), else (None, why)."""
+    for name in ("slope", "inclination", "release"):
         path = case / "constant" / name
         if path.is_file():
             d = caseread.dictionary(path)
             if "theta" in d:
                 return caseread.as_float(d["theta"], f"{path}: theta"), f"constant/{name}"
-    return None, "no theta in constant/slope or constant/inclination"
+    return None, "no theta in constant/slope, constant/inclination or constant/release"
 
 
 def nonlocal_need(
@@ -265,11 +266,15 @@ def nonlocal_need(
     granular: np.ndarray,
     material: tuple[float, float, float, float],
     tolerance: float = NONLOCAL_TOLERANCE,
+    phase: str | None = None,
 ) -> dict[str, Any]:
     """Does the scene need the non-local model for a flow within ``tolerance``? (module docstring)
 
     ``material`` is (e_n, mu_p, d [m], rho_p [kg/m3]). Returns the facts, the study's thresholds
-    used, a verdict ``needed`` (True, False or None: cannot tell) and the reasons, worded.
+    used, a verdict ``needed`` (True, False or None: cannot tell) and the reasons, worded. With
+    ``phase`` (the granular model is a phase of interFoam) the facts of the free-surface scenes
+    are added (:func:`free_surface_facts`), and a verdict for the non-local model names how to
+    run it there.
     """
     from .non_local import Grains, hstop
     from .non_local.trade import TradeResults
@@ -350,9 +355,17 @@ def nonlocal_need(
             + ("" if limit is None else f"; at most {100 * limit:.3g} % for {pct}"),
         )
     )
+    if phase is not None:
+        facts += free_surface_facts(theta, out.get("h_stop_status"), h / d, tolerance)
     fails = [t for ok, t in facts if ok is False]
     if fails:
-        out.update(needed=True, reasons=fails, verdict=f"the non-local model (granularEKT) is needed for {pct}")
+        how = (
+            f" (as the granular phase '{phase}' of granularInterFoam: tutorials/nonLocal/columnCollapse, "
+            "slopeRelease show the set-up)"
+            if phase is not None
+            else ""
+        )
+        out.update(needed=True, reasons=fails, verdict=f"the non-local model (granularEKT) is needed for {pct}{how}")
     elif all(ok is True for ok, _ in facts):
         out.update(
             needed=False, reasons=[t for _, t in facts], verdict=f"the local model (granularMuI) is enough for {pct}"
@@ -361,6 +374,57 @@ def nonlocal_need(
         out.update(needed=None, reasons=[t for _, t in facts], verdict="cannot tell")
     out["facts"] = [{"ok": ok, "text": t} for ok, t in facts]
     return out
+
+
+def free_surface_facts(
+    theta: float | None, h_stop_status: str | None, depth_d: float, tolerance: float
+) -> list[tuple[bool | None, str]]:
+    """The facts of the measured free-surface scenes (``non_local/scenes.json``, local against
+    non-local in granularInterFoam) for a case whose granular model is a phase of interFoam:
+
+    - on a slope inside the steady window (h_stop finite) a local layer never stops, so a scene
+      that ends in a deposit needs the non-local model whatever the tolerance (the slope release);
+    - elsewhere the column collapse: the largest runout change of the two finer meshes against
+      the tolerance, where the scene is no deeper than twice the measured deposit's depth
+      (``2 <y_w>`` in d, as the depth fact); deeper, the scenes cannot tell (the non-local
+      effects live within a few grains of the walls and fall with the depth, not measured).
+    """
+    scenes = json.loads((Path(__file__).parent / "non_local" / "scenes.json").read_text())
+    pct = f"{100 * tolerance:g} %"
+    if theta is not None and h_stop_status == "finite":
+        s = scenes["slopeRelease"]
+        return [
+            (
+                False,
+                f"free surface on a slope of {theta:g} deg inside the steady window: a local layer never stops "
+                f"there (the slope release, {s['source']}: the local model {s['local']}; the non-local deposit "
+                f"stops {s['tail_nonlocal_over_hstop']:.3g} h_stop thick), so a scene that ends at rest needs "
+                "the non-local model at any tolerance",
+            )
+        ]
+    c = scenes["columnCollapse"]
+    change = [abs(n / l - 1) for n, l in zip(c["runout_nonlocal"], c["runout_local"])]
+    height = [abs(n / l - 1) for n, l in zip(c["height_nonlocal"], c["height_local"])]
+    worst = max(change[-2:])
+    measured = (
+        f"the collapse of a {c['L0_d']:g} d column ({c['source']}) moves its runout by "
+        + ", ".join(f"{100 * v:.3g} %" for v in change)
+        + " and its height by "
+        + ", ".join(f"{100 * v:.2g} %" for v in height)
+        + " at "
+        + ", ".join(str(n) for n in c["cells"])
+        + " cells with the non-local model"
+    )
+    if c.get("depth_d") is None or depth_d > 2 * c["depth_d"]:
+        scale = "" if c.get("depth_d") is None else f" (depth {depth_d:.3g} d, measured at {c['depth_d']:.3g} d)"
+        return [(None, f"free surface: {measured}; this scene is deeper than the scenes measured{scale}: they cannot tell")]
+    return [
+        (
+            worst <= tolerance,
+            f"free surface: {measured}; at depth {depth_d:.3g} d (the collapse's deposit: {c['depth_d']:.3g} d) "
+            f"that is {'within' if worst <= tolerance else 'beyond'} {pct} on the two finer meshes",
+        )
+    ]
 
 
 #: Legal ``--accuracy``: the recommended EKTtable ``tolerance`` is the accuracy itself, so it cannot
@@ -533,16 +597,21 @@ def advise(
         recommendation=rec,
         regularisation=info,
         write_fields=write_fields,
-        non_local=_nonlocal_or_why(case, time, granular, (e_n, mu_p, d, rho_p), nonlocal_tolerance),
+        non_local=_nonlocal_or_why(case, time, granular, (e_n, mu_p, d, rho_p), nonlocal_tolerance, phase),
     )
 
 
 def _nonlocal_or_why(
-    case: Path, time: str, granular: np.ndarray, material: tuple[float, float, float, float], tolerance: float
+    case: Path,
+    time: str,
+    granular: np.ndarray,
+    material: tuple[float, float, float, float],
+    tolerance: float,
+    phase: str | None = None,
 ) -> dict[str, Any]:
     """:func:`nonlocal_need`, or why it cannot tell (no trade results)."""
     try:
-        return nonlocal_need(case, time, granular, material, tolerance)
+        return nonlocal_need(case, time, granular, material, tolerance, phase)
     except FileNotFoundError as exc:
         if "nonlocal-trade" not in str(exc):
             raise

@@ -417,7 +417,7 @@ def free_surface_facts(
     )
     if c.get("depth_d") is None or depth_d > 2 * c["depth_d"]:
         scale = "" if c.get("depth_d") is None else f" (depth {depth_d:.3g} d, measured at {c['depth_d']:.3g} d)"
-        return [(None, f"free surface: {measured}; this scene is deeper than the scenes measured{scale}: they cannot tell")]
+        return [(None, f"free surface: {measured}; this scene is deeper than the scenes measured{scale}: cannot tell")]
     return [
         (
             worst <= tolerance,

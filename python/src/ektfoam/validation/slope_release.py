@@ -36,6 +36,7 @@ over the last half is reported); the front away from the far wall and the volume
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -97,7 +98,9 @@ def read_release(case: str | Path) -> Release:
         raise ValueError(f"{path}: missing entries {missing}")
     v = {k: as_float(d[k], f"{path}: {k}") for k in keys}
     if not (0 < v["theta"] < 90 and v["g"] > 0 and v["h_stop"] > 0 and v["dx"] > 0):
-        raise ValueError(f"{path}: theta {v['theta']:g} deg, g {v['g']:g}, h_stop {v['h_stop']:g}, dx {v['dx']:g} out of range")
+        raise ValueError(
+            f"{path}: theta {v['theta']:g} deg, g {v['g']:g}, h_stop {v['h_stop']:g}, dx {v['dx']:g} out of range"
+        )
     return Release(case, v["theta"], v["g"], v["h_stop"], v["L0"], v["H0"], v["dx"], v["Lx"], v["timeScale"])
 
 
@@ -165,7 +168,9 @@ class SlopeDeposit:
         return float(-np.polyfit(np.log(t), np.log(h), 1)[0])
 
 
-def analyse(case: str | Path, front_fraction: float = 0.1, tail_range: tuple[float, float] = TAIL_RANGE) -> SlopeDeposit:
+def analyse(
+    case: str | Path, front_fraction: float = 0.1, tail_range: tuple[float, float] = TAIL_RANGE
+) -> SlopeDeposit:
     """Front and tail thickness at every written time of a finished case."""
     case = Path(case)
     rel = read_release(case)
@@ -209,7 +214,9 @@ def reference_hstop(case: Path) -> tuple[float, float]:
 
     path = case / "constant" / "transportProperties"
     co = dict(dictionary(path)["granular"]["granularMuICoeffs"])
-    grains = Grains(*(as_float(co[k], f"{path}: granular/granularMuICoeffs/{k}") for k in ("e_n", "mu_p", "d", "rho_p")))
+    grains = Grains(
+        *(as_float(co[k], f"{path}: granular/granularMuICoeffs/{k}") for k in ("e_n", "mu_p", "d", "rho_p"))
+    )
     theta = read_release(case).theta
     return float(hstop_linear(grains, theta, base_wall(case, "0")).h_stop), grains.d
 
@@ -245,7 +252,8 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
                 hs / d,
                 abs(rel.h_stop / hs - 1),
                 1e-5,
-                note="constant/release (ektfoam hstop prints 6 digits) against the closed form for the case's grains and base",
+                note="constant/release (ektfoam hstop prints 6 digits) against the closed form for the case's "
+                "grains and base",
             )
         )
         checks.append(
@@ -301,7 +309,11 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
         i0 = _window_start(dep.times[: end + 1], window)
         change = float(dep.tail[end] / dep.tail[i0] - 1)
         n = dep.exponent(window, end)
-        hit = "" if end == dep.times.size - 1 else f", before the front reaches the far wall at {t_end / rel.time_scale:.4g}"
+        hit = (
+            ""
+            if end == dep.times.size - 1
+            else f", before the front reaches the far wall at {t_end / rel.time_scale:.4g}"
+        )
         checks.append(
             Check(
                 f"local: tail thinning, last {100 * window:.3g} % of the free run",
@@ -345,7 +357,9 @@ def plot_release(deposits: list[SlopeDeposit], path: Path, labels: list[str] | N
         r = dep.release
         label = labels[k] if labels else f"{dep.model}, {r.theta:g} deg, {r.h_stop / r.dx:.3g} cells/h_stop"
         (line,) = ax[0].plot(dep.x / r.h_stop, dep.profiles[-1] / r.h_stop, "-", label=label)
-        ax[0].plot([0, r.L0 / r.h_stop, r.L0 / r.h_stop], [r.H0 / r.h_stop] * 2 + [0], ":", color=line.get_color(), lw=0.8)
+        ax[0].plot(
+            [0, r.L0 / r.h_stop, r.L0 / r.h_stop], [r.H0 / r.h_stop] * 2 + [0], ":", color=line.get_color(), lw=0.8
+        )
         t = dep.times / r.time_scale
         ax[1].loglog(t, dep.tail / r.h_stop, "-", color=line.get_color(), label=label)
     ax[0].axhline(1.0, color="k", lw=0.8, ls="--")
@@ -360,7 +374,9 @@ def plot_release(deposits: list[SlopeDeposit], path: Path, labels: list[str] | N
         k = len(dep.times) // 3
         t_ref = np.array([dep.times[k], dep.times[-1]]) / dep.release.time_scale
         h_ref = dep.tail[k] / dep.release.h_stop
-        ax[1].loglog(t_ref, h_ref * (t_ref / t_ref[0]) ** -BAGNOLD_EXPONENT, "k:", lw=0.8, label="t^-2/3 (local kinematic wave)")
+        ax[1].loglog(
+            t_ref, h_ref * (t_ref / t_ref[0]) ** -BAGNOLD_EXPONENT, "k:", lw=0.8, label="t^-2/3 (local kinematic wave)"
+        )
     ax[1].set_xlabel(r"$t / \sqrt{h_{stop}/g}$")
     ax[1].set_ylabel(r"tail thickness $/ h_{stop}$")
     ax[1].legend(fontsize=7)
@@ -370,21 +386,27 @@ def plot_release(deposits: list[SlopeDeposit], path: Path, labels: list[str] | N
     return path
 
 
-def compare(cases: list[str | Path], path: str | Path) -> str:
+def compare(cases: Sequence[str | Path], path: str | Path) -> str:
     """A table of finished release cases (model, angle, mesh, tail / h_stop at the end and its
     change over the last half, front, the thinning exponent) and their deposits drawn in one
     figure at ``path``. ``python -m ektfoam.validation.slope_release OUT.png CASE [CASE ...]``."""
     deps = [analyse(c) for c in cases]
-    rows = ["case                      model        theta  cells/h_stop  tail/h_stop  last-half change  front/h_stop  -dln h/dln t"]
+    rows = [
+        f"{'case':<25} {'model':<12} theta  cells/h_stop  tail/h_stop  last-half change  front/h_stop  -dln h/dln t"
+    ]
     for c, dep in zip(cases, deps):
         r = dep.release
         i0 = _window_start(dep.times, 0.5)
         rows.append(
-            f"{str(c)[-25:]:<25} {dep.model:<12} {r.theta:5.3g}  {r.h_stop / r.dx:12.3g}  {dep.tail[-1] / r.h_stop:11.4g}"
+            f"{str(c)[-25:]:<25} {dep.model:<12} {r.theta:5.3g}  {r.h_stop / r.dx:12.3g}"
+            f"  {dep.tail[-1] / r.h_stop:11.4g}"
             f"  {dep.tail[-1] / dep.tail[i0] - 1:+16.3%}  {dep.front[-1] / r.h_stop:12.4g}"
             f"  {dep.exponent(0.5, None if dep.model == 'granularEKT' else dep.free_end()):12.3g}"
         )
-    labels = [f"{Path(c).name}: {d.model}, {d.release.theta:g} deg, {d.release.h_stop / d.release.dx:.3g} cells/h_stop" for c, d in zip(cases, deps)]
+    labels = [
+        f"{Path(c).name}: {d.model}, {d.release.theta:g} deg, {d.release.h_stop / d.release.dx:.3g} cells/h_stop"
+        for c, d in zip(cases, deps)
+    ]
     plot_release(deps, Path(path), labels)
     return "\n".join(rows)
 

@@ -3,11 +3,12 @@
 
 ``local`` is tutorials/columnCollapse (granularMuI, EKTtable with the well-posed branch),
 ``nonlocal`` tutorials/nonLocal/columnCollapse (granularEKT as the granular phase, a
-Johnson-Jackson bed). Both are prepared by their own Allrun (end time 0), then run by
-granularInterFoam from rest for ``--steps`` steps of a fixed ``--dt`` (the same steps for both:
-the column starts to fall), nothing written; the runs alternate (local, nonlocal, local, ...)
-and the figure is the solver's final ``ExecutionTime`` (CPU), median over ``--repeats``, with
-the median of the paired ratios nonlocal/local. The 1-min load average is recorded before each
+Johnson-Jackson bed, ``interfaceStrain phase``), ``mixture`` the same with ``interfaceStrain
+mixture`` (what the phase's interface strain rate costs). Both are prepared by their own Allrun (end time 0), then run by
+granularInterFoam from rest for ``--steps`` steps of a fixed ``--dt`` (the same steps for all:
+the column starts to fall), nothing written; the runs alternate (local, nonlocal, mixture,
+local, ...) and the figure is the solver's final ``ExecutionTime`` (CPU), median over
+``--repeats``, with the medians of the paired ratios nonlocal/local and nonlocal/mixture. The 1-min load average is recorded before each
 run: the machine must be quiet for the figures to mean anything.
 
     . bin/ektfoam-env && python benchmarks/collapse_step_cost.py --cells 16 --steps 1000 \\
@@ -39,8 +40,15 @@ def prepare(work: Path, cells: int, steps: int, dt: float) -> dict[str, Path]:
     for rel in ("bin", "columnCollapse", "nonLocal/columnCollapse"):
         shutil.copytree(ROOT / "tutorials" / rel, tut / rel,
                         ignore=shutil.ignore_patterns("log.*", "validation", "[1-9]*", "0", "processor*"))
+    shutil.copytree(tut / "nonLocal" / "columnCollapse", tut / "nonLocal" / "columnCollapseMixture")
+    tp = tut / "nonLocal" / "columnCollapseMixture" / "constant" / "transportProperties"
+    text = tp.read_text()
+    if "interfaceStrain phase;" not in text:
+        raise SystemExit(f"{tp}: no 'interfaceStrain phase;' to switch to mixture")
+    tp.write_text(text.replace("interfaceStrain phase;", "interfaceStrain mixture;"))
     set_entries(tut / "columnCollapse" / "constant" / "columnParameters", {"endTime": 0})
-    cases = {"local": tut / "columnCollapse", "nonlocal": tut / "nonLocal" / "columnCollapse"}
+    cases = {"local": tut / "columnCollapse", "nonlocal": tut / "nonLocal" / "columnCollapse",
+             "mixture": tut / "nonLocal" / "columnCollapseMixture"}
     for name, case in cases.items():
         proc = subprocess.run(["./Allrun", "-cells", str(cells)], cwd=case, capture_output=True, text=True)
         if not (case / "constant" / "column").is_file() or "\nTime = " in (case / "log.granularInterFoam").read_text():
@@ -76,10 +84,12 @@ def main() -> int:
                 loads.append(os.getloadavg()[0])
                 runs[name].append(solve(case))
     ratios = [n / loc for n, loc in zip(runs["nonlocal"], runs["local"])]
+    cure = [n / m for n, m in zip(runs["nonlocal"], runs["mixture"])]
     out = {
         "cells": a.cells, "steps": a.steps, "dt": a.dt, "repeats": a.repeats,
         "cpu_s": {k: {"median": statistics.median(v), "min": min(v), "max": max(v)} for k, v in runs.items()},
         "ratio_nonlocal_local": {"median": statistics.median(ratios), "min": min(ratios), "max": max(ratios)},
+        "ratio_phase_mixture": {"median": statistics.median(cure), "min": min(cure), "max": max(cure)},
         "load_1min": {"min": min(loads), "max": max(loads)},
     }
     print(f"{a.cells} cells, {a.steps} steps of {a.dt:g} s, {a.repeats} pairs (load {min(loads):.2f}-{max(loads):.2f})")
@@ -87,6 +97,8 @@ def main() -> int:
         print(f"  {k:8s} CPU {v['median']:.2f} s (min {v['min']:.2f}, max {v['max']:.2f})")
     r = out["ratio_nonlocal_local"]
     print(f"  nonlocal/local per step: {r['median']:.3f} (min {r['min']:.3f}, max {r['max']:.3f})")
+    r = out["ratio_phase_mixture"]
+    print(f"  interfaceStrain phase/mixture: {r['median']:.3f} (min {r['min']:.3f}, max {r['max']:.3f})")
     if a.json:
         a.json.write_text(json.dumps(out, indent=2) + "\n")
     return 0

@@ -11,12 +11,12 @@ h_stop (23 deg, h_stop 3.59 d, the mass 12 x 2 h_stop, to 200 sqrt(h_stop/g); 45
   asserted nowhere, said there;
 - the local model on the same scene (-local): its tail keeps thinning (the contrast: a local
   layer flows at any thickness on this slope);
-- parallel (mpirun -np 2, the processor cut at Lx/2, which the front crosses at 9 sqrt(h_stop/g))
-  = serial to 1e-8 in the grains over the first 10 sqrt(h_stop/g) with the linear solvers
-  converged to 1e-14: the phase's interface strain rate reads the neighbour's alpha and U across
-  processor faces. Measured in Theta (the largest): 1.3e-14 at 5, 1.1e-9 at 10, 2.7e-9 at 14,
-  4.1e-8 at 20; with interfaceStrain mixture 8e-15 at 5 and 2.5e-8 at 20: the dam break amplifies
-  the rounding of the parallel sums whatever the strain rate.
+- parallel (mpirun -np 2, the processor cut at Lx/2, which the front crosses at about 14
+  sqrt(h_stop/g)) = serial to 1e-8 in the grains over the first 18 sqrt(h_stop/g) with the
+  linear solvers converged to 1e-14: the phase's interface strain rate reads the neighbour's
+  alpha and U across processor faces. Measured: 1e-10 (Theta 1.05e-10, alpha 2.1e-10); with the
+  air at 1 kg/m3 the same run grew to 4.1e-8 by 20 units whatever the interface strain rate
+  (mixture 2.5e-8): its spurious currents amplify the rounding of the parallel sums.
 """
 from __future__ import annotations
 
@@ -91,7 +91,7 @@ def test_local_model_keeps_thinning(openfoam, tmp_path, record_property):
     assert rows["granular volume"]["passed"], rows["granular volume"]
 
 
-END = 10  # in sqrt(h_stop/g): the front has crossed the processor cut at Lx/2
+END = 18  # in sqrt(h_stop/g): the front has crossed the processor cut at Lx/2
 
 
 @pytest.fixture(scope="module")

@@ -512,7 +512,13 @@ def rest_checks(case: Path, dep: Deposit, tol: dict[str, float], outdir: Path) -
 def wall_check(dep: Deposit) -> Check:
     """The front at least two cells away from the far wall (else the domain cut the runout)."""
     col = dep.column
-    gap = float((col.Lx - dep.front[-1]) / col.dx)
+    return far_wall_check(dep.front[-1], col.Lx, col.dx, "domainLength")
+
+
+def far_wall_check(front: float, Lx: float, dx: float, length_entry: str) -> Check:
+    """The front [m] at least two cells of ``dx`` from the far wall at ``Lx`` (else the domain cut
+    the scene); ``length_entry`` is the parameter that lengthens the domain."""
+    gap = float((Lx - front) / dx)
     return Check(
         "front to far wall",
         gap,
@@ -520,7 +526,23 @@ def wall_check(dep: Deposit) -> Check:
         0.0 if gap >= 2 else 1.0,
         0.5,
         unit="cells",
-        note="the front must not reach the far wall (raise domainLength)",
+        note=f"the front must not reach the far wall (raise {length_entry})",
+    )
+
+
+def volume_check(
+    case: Path, V0: float, quantity: str = "granular volume", against: str = "L0 H0 dz", tol: float = 0.01
+) -> Check:
+    """The solver's last ``volIntegrate(alpha.granular)`` (the log) against the volume released."""
+    _tv, V = volume_history(solver_log(case))
+    return Check(
+        quantity,
+        float(V[-1]),
+        V0,
+        float(abs(V[-1] / V0 - 1)),
+        tol,
+        unit="m3",
+        note=f"log volIntegrate(alpha.granular) against {against}",
     )
 
 
@@ -545,20 +567,7 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
     )
     checks += [arrest_check(dep, tol["arrest"], tol["arrestWindow"]), wall_check(dep)]
     checks += rest_checks(case, dep, tol, outdir)
-    _tv, V = volume_history(solver_log(case))
-    V0 = col.L0 * col.H0 * col.dx
-    dm = float(abs(V[-1] / V0 - 1))
-    checks.append(
-        Check(
-            "granular volume",
-            float(V[-1]),
-            V0,
-            dm,
-            tol["mass"],
-            unit="m3",
-            note="log volIntegrate(alpha.granular) against L0 H0 dz",
-        )
-    )
+    checks.append(volume_check(case, col.L0 * col.H0 * col.dx, tol=tol["mass"]))
     plot_deposit([dep], outdir / "columnCollapse_deposit.png")
     return checks
 

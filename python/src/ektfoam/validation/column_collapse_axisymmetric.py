@@ -149,17 +149,13 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
         cc.wall_check(dep),
         *cc.rest_checks(case, dep, tol, outdir),
     ]
-    _tv, V = cc.volume_history(cc.solver_log(case))
-    V0 = wedge_volume(col)
     checks.append(
-        Check(
+        cc.volume_check(
+            case,
+            wedge_volume(col),
             "granular volume (solver)",
-            float(V[-1]),
-            V0,
-            float(abs(V[-1] / V0 - 1)),
+            f"the wedge's tan(w/2) R0^2 H0 (w = {col.wedge_angle:g} deg)",
             tol["mass"],
-            unit="m3",
-            note=f"log volIntegrate(alpha.granular) against the wedge's tan(w/2) R0^2 H0 (w = {col.wedge_angle:g} deg)",
         )
     )
     Vaxi, Vaxi0 = dep.volume(-1), math.pi * col.L0**2 * col.H0

@@ -44,7 +44,7 @@ from typing import Any
 import numpy as np
 
 from ..cases.read import as_float, cell_centres, dictionary
-from .column_collapse import PHASE, _times, _window_start, deposit_profile, solver_log, volume_history
+from .column_collapse import PHASE, _times, _window_start, deposit_profile, far_wall_check, volume_check
 from .report import Check
 from .spec import tolerances
 
@@ -289,18 +289,7 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
             mu_s=None,
         )
         rest.plot_rest([(case.resolve().name, hist)], outdir / "rest.png")
-        gap = float((rel.Lx - dep.front[-1]) / rel.dx)
-        checks.append(
-            Check(
-                "front to far wall",
-                gap,
-                2.0,
-                0.0 if gap >= 2 else 1.0,
-                0.5,
-                unit="cells",
-                note="the front must not reach the far wall (raise runLength)",
-            )
-        )
+        checks.append(far_wall_check(dep.front[-1], rel.Lx, rel.dx, "runLength"))
     else:
         # A local layer never stops here: the far wall ends the free thinning, so the thinning is
         # measured over the last half of the time before the front reaches it
@@ -326,19 +315,7 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
                 f"falling as t^-{n:.3g}; a Bagnold layer's kinematic wave: t^-{BAGNOLD_EXPONENT:.3g})",
             )
         )
-    _tv, V = volume_history(solver_log(case))
-    V0 = rel.L0 * rel.H0 * rel.dx
-    checks.append(
-        Check(
-            "granular volume",
-            float(V[-1]),
-            V0,
-            float(abs(V[-1] / V0 - 1)),
-            tol["mass"],
-            unit="m3",
-            note="log volIntegrate(alpha.granular) against L0 H0 dz",
-        )
-    )
+    checks.append(volume_check(case, rel.L0 * rel.H0 * rel.dx, tol=tol["mass"]))
     plot_release([dep], outdir / "slopeRelease_deposit.png")
     return checks
 

@@ -12,10 +12,11 @@ the layer of tutorials/nonLocal/inclinedPlane under a layer of air (granularInte
   the mixture's crept at 6.4e-3);
 - parallel (mpirun -np 2, the processor boundary across the layer) = serial to 1e-8 in the layer
   (measured 1e-11 in U, 5e-11 in Theta) and to 1e-7 in the air (its own momentum, viscosity
-  1.5e-5 m2/s: 7e-9 in U), and a run stopped and restarted = the uninterrupted run to 1e-8
-  (measured 2e-10: the solver's own restart, 1.7e-12 after a step with granularMuI, amplified
-  by the transient; before the Johnson-Jackson conditions wrote their coefficients, 4e-5), on a
-  0.3 s transient from rest with the linear solvers converged to 1e-14;
+  1.5e-5 m2/s: 7e-9 in U), and a run stopped and restarted = the uninterrupted run bit for bit
+  (before the Johnson-Jackson conditions wrote their coefficients, 4e-5; before
+  granularInterFoam stopped projecting the flux it reads at a restart again, 4e-11 in U, 9e-11
+  in Theta: interFoam's initial pcorr solve moves phi by its round-off), on a 0.3 s transient
+  from rest with the linear solvers converged to 1e-14;
 - bad input: a Theta condition on the atmosphere other than zeroGradient / inletOutlet, a phase
   fraction that does not exist, a misspelt interfaceStrain: one clear line each, before the time
   loop.
@@ -185,11 +186,10 @@ def test_restart_equals_uninterrupted(openfoam, serial, tmp_path):
     nh.run(["granularInterFoam"], c, log="granularInterFoam.restart")
     t = nh.times(serial)[-1]
     assert nh.times(c)[-1] == t
+    assert "Continuing with the flux phi of time" in (c / "log.granularInterFoam.restart").read_text()
     errs = {f: _rel(nh.internal(c, t, f), nh.internal(serial, t, f)) for f in FIELDS}
     print("under air, restart vs uninterrupted: " + ", ".join(f"{f} {e:.2e}" for f, e in errs.items()))
-    # not bit for bit: granularInterFoam itself restarts to 1.7e-12 after one step with
-    # granularMuI on this case, which the 0.15 s transient amplifies
-    assert max(errs.values()) <= 1e-8, errs
+    assert max(errs.values()) == 0.0, errs   # bit for bit
 
 
 # --- bad input: one clear line, before the time loop ---------------------------------------------

@@ -6,7 +6,8 @@
      \\/     M anipulation  |
 -------------------------------------------------------------------------------
     Copyright (C) 2011-2017 OpenFOAM Foundation
-    Modified (2026) by ektFoam: the projection pressure correction
+    Modified (2026) by ektFoam: the projection pressure correction, its face coupling, the
+    compression velocity, a bitwise restart
 -------------------------------------------------------------------------------
 License
     This file is part of OpenFOAM.
@@ -27,10 +28,15 @@ License
 Application
     granularInterFoam
 
-    interFoam (OpenFOAM v1912) with one change for granular flows, by ektFoam: the pressure
+    interFoam (OpenFOAM v1912) with changes for granular flows, by ektFoam: the pressure
     correction can be an incremental projection (pressureCorrection.H, the default), under
     which a deposit at the viscosity cap comes to rest with the momentum predictor on and a
     Courant-number time step. pressureCorrection diagonal is interFoam itself.
+    And (faceCoupling viscous): the Rhie-Chow part of the projection's face flux weighted by
+    1/A of the whole momentum matrix, so that a deposit at the viscosity cap is not moved by
+    its flux faster than by its velocity. And (compressionVelocity dense, in the phase
+    fraction's solver dictionary): MULES's interface compression at the dense phase's velocity
+    (interfaceCompression.H), so that the air's spurious currents do not stir a resting surface.
 
 Group
     grpMultiphaseSolvers
@@ -59,6 +65,12 @@ Description
 
 // The pressure corrections granularInterFoam offers (pressureCorrection.H)
 enum class pressureCorrectionType { projection, diagonal };
+
+// The Rhie-Chow coefficients of the projection's face flux (pressureCorrection.H)
+enum class faceCouplingType { inertial, viscous };
+
+// The velocity that scales the interface compression (interfaceCompression.H)
+enum class compressionVelocityType { mixture, dense };
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -90,6 +102,12 @@ int main(int argc, char *argv[])
     {
         // refuse a projection without the predictor before the first step
         #include "pressureCorrection.H"
+        Info<< "pressureCorrection " << pressureCorrectionNames[pressureCorrection];
+        if (projection)
+        {
+            Info<< ", faceCoupling " << faceCouplingNames[faceCoupling];
+        }
+        Info<< nl << endl;
     }
 
     if (!LTS)

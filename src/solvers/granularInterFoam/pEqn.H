@@ -19,32 +19,65 @@
 
     surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU()));
 
+    // The face forces the predictor was solved with (UEqn.H): surface tension, gravity and the
+    // old pressure
+    const surfaceScalarField Ff
+    (
+        (
+            mixture.surfaceTensionForce()
+          - ghf*fvc::snGrad(rho)
+          - fvc::snGrad(p_rgh)
+        )*mesh.magSf()
+    );
+
+    // faceCoupling viscous (projection only, pressureCorrection.H): the predictor's velocity
+    // itself, and below its flux with the Rhie-Chow part weighted by 1/A of the whole
+    // momentum matrix
+    const bool viscousFaces = projection && faceCoupling == faceCouplingType::viscous;
+
     // projection: the predictor's velocity less the old pressure and body forces it was
     // solved with (the same reconstruct as UEqn.H), so that the corrector adds the increment
     volVectorField HbyA
     (
         constrainHbyA
         (
-            projection
-          ? U - rAU()*fvc::reconstruct
-            (
-                (
-                    mixture.surfaceTensionForce()
-                  - ghf*fvc::snGrad(rho)
-                  - fvc::snGrad(p_rgh)
-                )*mesh.magSf()
-            )
+            viscousFaces
+          ? tmp<volVectorField>(U)
+          : projection
+          ? U - rAU()*fvc::reconstruct(Ff)
           : rAU()*UEqn.H(),
             U,
             p_rgh
         )
     );
-    surfaceScalarField phiHbyA
-    (
-        "phiHbyA",
-        fvc::flux(HbyA)
-      + MRF.zeroFilter(fvc::interpolate(rho*rAU())*fvc::ddtCorr(U, phi, Uf))
-    );
+
+    // the flux the pressure equation makes divergence-free; under the viscous coupling with
+    // the old pressure's own flux added back (phiP0), so that the corrector adds the increment
+    tmp<surfaceScalarField> tphiP0;
+    tmp<surfaceScalarField> tphiHbyA;
+    if (viscousFaces)
+    {
+        const volScalarField rAUA(1.0/UEqn.A());
+        tphiP0 = new surfaceScalarField("phiP0", rAUf*fvc::snGrad(p_rgh)*mesh.magSf());
+        tphiHbyA = new surfaceScalarField
+        (
+            "phiHbyA",
+            fvc::flux(HbyA)
+          + fvc::interpolate(rAUA)*Ff - fvc::flux(rAUA*fvc::reconstruct(Ff))
+          + MRF.zeroFilter(fvc::interpolate(rho*rAUA)*fvc::ddtCorr(U, phi, Uf))
+          + tphiP0()
+        );
+    }
+    else
+    {
+        tphiHbyA = new surfaceScalarField
+        (
+            "phiHbyA",
+            fvc::flux(HbyA)
+          + MRF.zeroFilter(fvc::interpolate(rho*rAU())*fvc::ddtCorr(U, phi, Uf))
+        );
+    }
+    surfaceScalarField& phiHbyA = tphiHbyA.ref();
     MRF.makeRelative(phiHbyA);
 
     if (p_rgh.needReference())
@@ -54,15 +87,19 @@
         fvc::makeAbsolute(phiHbyA, U);
     }
 
+    // the body forces' flux (in phiHbyA already under the viscous coupling, whose corrector
+    // adds back the old pressure's flux instead)
     surfaceScalarField phig
     (
-        (
-            mixture.surfaceTensionForce()
-          - ghf*fvc::snGrad(rho)
-        )*rAUf*mesh.magSf()
+        viscousFaces
+      ? tphiP0
+      : (mixture.surfaceTensionForce() - ghf*fvc::snGrad(rho))*rAUf*mesh.magSf()
     );
 
-    phiHbyA += phig;
+    if (!viscousFaces)
+    {
+        phiHbyA += phig;
+    }
 
     // Update the pressure BCs to ensure flux consistency
     constrainPressure(p_rgh, U, phiHbyA, rAUf, MRF);

@@ -40,3 +40,30 @@ if (projection && !pimple.momentumPredictor())
         << " solved. Set momentumPredictor yes, or pressureCorrection diagonal (interFoam's"
         << " own correction)." << exit(FatalIOError);
 }
+
+// The face coupling of the projection, read from the PIMPLE dictionary at every step:
+//
+//   faceCoupling  inertial;   // default
+//   faceCoupling  viscous;
+//
+// A collocated solver's face flux carries a Rhie-Chow part: the face forces (gravity, the old
+// pressure) less the interpolate of the cell forces the predictor saw, times a coefficient.
+// inertial: that coefficient is the projection's dt/rho. Where the viscous stress carries the
+// weight (a deposit at the viscosity cap) the face forces do not balance, and the flux moves
+// the grains by dt/rho times the imbalance, which no viscosity damps: the deposit's surface
+// creeps at ten times the speed of its cells (docs/rest.md, "The face coupling").
+// viscous: the coefficient is 1/A of the whole momentum matrix, as in interFoam's own
+// correction: the same as dt/rho where the flow is inertial (the air, a flowing layer), 1e-5 of
+// it in a capped cell, whose flux is then the flux of its velocity. The pressure increment
+// keeps the projection's dt/rho.
+
+const Enum<faceCouplingType> faceCouplingNames
+({
+    { faceCouplingType::inertial, "inertial" },
+    { faceCouplingType::viscous, "viscous" },
+});
+
+const faceCouplingType faceCoupling
+(
+    faceCouplingNames.getOrDefault("faceCoupling", pimple.dict(), faceCouplingType::inertial)
+);

@@ -4,7 +4,10 @@
   the fields interFoam gives, to round-off;
 - ``projection`` (the default) differs from it, and is refused without the momentum predictor
   (the viscous terms would never be solved) with an error that names the keywords;
-- a misspelt ``pressureCorrection`` is refused with the legal names.
+- a misspelt ``pressureCorrection``, ``faceCoupling`` or ``compressionVelocity`` is refused with
+  the legal names, before the first step;
+- ``faceCoupling viscous`` with ``compressionVelocity dense`` (docs/rest.md, "The fourth step")
+  brings the 16-cell collapse to rest with at most a fifth of the shipped run's displacement.
 
 The deposit at rest and its mesh convergence under the projection are the collapse tutorials'
 tests (test_column_collapse.py, test_column_collapse_3d.py) and docs/rest.md.
@@ -79,3 +82,51 @@ def test_misspelt_correction_is_refused(openfoam, tmp_path):
     log = (case / "log.granularInterFoam").read_text()
     assert proc.returncode != 0
     assert "projektion" in log and "projection" in log and "diagonal" in log
+
+
+@pytest.mark.parametrize("file, entry, value, legal", [
+    ("fvSolution", "PIMPLE/faceCoupling", "viscus", ("inertial", "viscous")),
+    ("fvSolution", 'solvers/"alpha.granular.*"/compressionVelocity', "heavy", ("mixture", "dense")),
+], ids=["faceCoupling", "compressionVelocity"])
+def test_misspelt_rest_option_is_refused(openfoam, tmp_path, file, entry, value, legal):
+    case = _prepared(tmp_path, "typo", "granularInterFoam", {})
+    set_entries(case / "system" / file, {entry: value})
+    proc = run_application("granularInterFoam", case, check=False, timeout=120)
+    log = (case / "log.granularInterFoam").read_text()
+    assert proc.returncode != 0
+    assert value in log and all(word in log for word in legal), log[-2000:]
+    assert "Starting time loop" not in log  # refused before the first step
+
+
+# --- the options for deposits at rest (docs/rest.md, "The face coupling") ------------------------
+
+REST_CELLS = 16
+
+
+def _collapse(tmp_path: Path, name: str, options: dict) -> dict:
+    import json
+    import subprocess
+
+    case = clone_case(TUTORIAL, tmp_path / name)
+    if options:
+        set_entries(case / "system" / "fvSolution", options)
+    proc = subprocess.run(["./Allrun", "-cells", str(REST_CELLS)], cwd=case, capture_output=True, text=True,
+                          timeout=900)
+    assert (case / "validation" / "results.json").exists(), proc.stdout[-3000:] + proc.stderr[-2000:]
+    return {r["quantity"]: r for r in json.loads((case / "validation" / "results.json").read_text())}
+
+
+def test_rest_options_stop_the_creep(openfoam, tmp_path):
+    """The 16-cell collapse to 24 sqrt(H0/g): with faceCoupling viscous and compressionVelocity
+    dense the deposit displaces at most 1/5 of what it does with the defaults over the last half
+    (measured 2.0e-5 against 1.9e-3 of its volume), its interior is at rest to 1e-6 sqrt(g H0)
+    (measured 5.6e-7 against 7.4e-6), and the deposit stays within the experiments."""
+    shipped = _collapse(tmp_path, "shipped", {})
+    rest = _collapse(tmp_path, "rest", {"PIMPLE/faceCoupling": "viscous",
+                                        'solvers/"alpha.granular.*"/compressionVelocity': "dense"})
+    change = "deposit change, last 50 %"
+    assert rest[change]["simulated"] <= 0.2 * shipped[change]["simulated"], (rest[change], shipped[change])
+    assert rest["deposit interior median speed"]["error"] <= 1e-6, rest["deposit interior median speed"]
+    for q in ("deposit kinetic energy / peak", "deep deposit cells with p <= 0", "runout (L - L0)/L0",
+              "deposit height H/L0", "runout and height change, last 50 %", "granular volume"):
+        assert rest[q]["passed"], rest[q]

@@ -72,6 +72,12 @@ enum class faceCouplingType { inertial, viscous };
 // The velocity that scales the interface compression (interfaceCompression.H)
 enum class compressionVelocityType { mixture, dense };
 
+static const Foam::Enum<compressionVelocityType> compressionVelocityNames
+({
+    { compressionVelocityType::mixture, "mixture" },
+    { compressionVelocityType::dense, "dense" },
+});
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
@@ -107,7 +113,18 @@ int main(int argc, char *argv[])
         {
             Info<< ", faceCoupling " << faceCouplingNames[faceCoupling];
         }
-        Info<< nl << endl;
+        // read here too, so that a misspelt value stops the run before the first step
+        Info<< ", compressionVelocity "
+            << compressionVelocityNames
+               [
+                   compressionVelocityNames.getOrDefault
+                   (
+                       "compressionVelocity",
+                       mesh.solverDict(alpha1.name()),
+                       compressionVelocityType::mixture
+                   )
+               ]
+            << nl << endl;
     }
 
     if (!LTS)

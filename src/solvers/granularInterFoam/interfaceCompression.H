@@ -14,12 +14,6 @@
 // deposit at rest is not compressed at all. The compression flux stays conservative and
 // bounded by MULES either way: only its size changes (docs/rest.md, "The face coupling").
 
-const Enum<compressionVelocityType> compressionVelocityNames
-({
-    { compressionVelocityType::mixture, "mixture" },
-    { compressionVelocityType::dense, "dense" },
-});
-
 const compressionVelocityType compressionVelocity
 (
     compressionVelocityNames.getOrDefault

@@ -18,6 +18,7 @@ KINDS: dict[str, str] = {
     "nonLocalCouette": "ektfoam.validation.nonlocal_couette",
     "sidewallChute": "ektfoam.validation.sidewall_chute",
     "slopeRelease": "ektfoam.validation.slope_release",
+    "silo": "ektfoam.validation.silo",
 }
 
 

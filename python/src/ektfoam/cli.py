@@ -36,6 +36,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "ektfoam.studies.collapse_sweep",
         "granular column collapse at several aspect ratios vs Lube/Lajeunesse",
     ),
+    "silo-sweep": (
+        "ektfoam.studies.silo_sweep",
+        "silo discharge over orifices at one cell size: the rate, Beverloo's C and k fitted (docs/silo.md)",
+    ),
     "rest-study": (
         "ektfoam.studies.rest_study",
         "collapse variants (solver settings, cap, law) x meshes: is the deposit at rest? (docs/rest.md)",

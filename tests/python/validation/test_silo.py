@@ -17,7 +17,7 @@ def test_a_constant_rate_is_fitted_exactly():
     t = np.linspace(0, 1, 401)
     q_half = 0.6 * FILL                    # 60 % drained per second
     V = FILL - q_half * t
-    dis = silo.discharge(t, V, FILL, DZ)
+    dis = silo.discharge(t, V, FILL, 2 / DZ)
     assert dis.rate == pytest.approx(2 * q_half / DZ, rel=1e-12)
     assert dis.unsteadiness < 1e-10
     # the window 0.15 .. 0.6 of the fill drained: 0.25 .. 1 s
@@ -32,7 +32,7 @@ def test_a_clepsydra_is_not_steady():
     tau = 2.0
     t = np.linspace(0, tau, 2001)
     V = FILL * (1 - t / tau) ** 2
-    dis = silo.discharge(t, V, FILL, DZ)
+    dis = silo.discharge(t, V, FILL, 2 / DZ)
     assert dis.unsteadiness > 0.1
     q = np.array(dis.quarters)
     assert np.all(np.diff(q) < 0)          # the rate falls with the head
@@ -42,14 +42,14 @@ def test_a_run_that_stops_before_the_window_ends_is_refused():
     t = np.linspace(0, 0.1, 50)
     V = FILL * (1 - t)                     # 10 % drained at the end
     with pytest.raises(ValueError, match="run longer"):
-        silo.discharge(t, V, FILL, DZ)
+        silo.discharge(t, V, FILL, 2 / DZ)
 
 
 @pytest.mark.parametrize("window", [(0.6, 0.15), (-0.1, 0.5), (0.2, 1.5)])
 def test_a_bad_window_is_refused(window):
     t = np.linspace(0, 1, 100)
     with pytest.raises(ValueError, match="window"):
-        silo.discharge(t, FILL * (1 - t), FILL, DZ, window)
+        silo.discharge(t, FILL * (1 - t), FILL, 2 / DZ, window)
 
 
 def test_volume_history_reads_the_silo_zone_only(tmp_path):

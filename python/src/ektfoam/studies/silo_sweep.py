@@ -1,15 +1,17 @@
 r"""``ektfoam silo-sweep``: the silo's discharge rate over orifices, Beverloo's constants fitted.
 
-Clones a silo case (default ``tutorials/silo``) once per orifice ``D/d`` into an output folder
+Clones a silo case (default ``tutorials/silo``, planar or with ``--geometry axisymmetric``) once per
+orifice ``D/d`` into an output folder
 (the source is never modified), runs each clone's ``Allrun -orifice D -cells N`` with ``N``
 chosen so that the cells stay ``--cell-size`` grain diameters (``N = D / cell size``, which must
 come out even), up to ``--jobs`` at a time, reads each run's validated rate
 (:mod:`ektfoam.validation.silo`), and fits Beverloo's form for a slot
 
-    Q = C sqrt(g) (D - k d)^(3/2)
+    Q = C sqrt(g) (D - k d)^n
 
-by least squares in ``C`` and ``k`` (and, for comparison, ``C`` at Beverloo's ``k = 1.5`` and the
-free exponent at ``k = 0``). Writes ``silo_sweep.md`` (the table and the fit), ``silo_sweep.png``
+(``n = 3/2``; ``5/2`` for the circular orifice, ``Q`` then in m3/s) by least squares in ``C``
+and ``k`` (and, for comparison, ``C`` at Beverloo's ``k = 1.5`` and the free exponent at
+``k = 0``). Writes ``silo_sweep.md`` (the table and the fit), ``silo_sweep.png``
 and ``sweep.json`` into the output folder, one ``D<D>.log`` per Allrun. Exit code 1 when a run or
 its validation failed. docs/silo.md has a run of it.
 """
@@ -36,7 +38,7 @@ from ektfoam.validation import silo
 __all__ = ["SiloRun", "BeverlooFit", "cells_for", "run_one", "sweep", "fit_beverloo", "table", "plot", "run"]
 
 TUTORIAL = TUTORIALS / "silo"
-RATE = "discharge rate Q [m2/s], quarters"
+RATE = silo.RATE
 
 
 @dataclass
@@ -53,6 +55,7 @@ class SiloRun:
     passed: bool = False  #: every validation row
     g: float = math.nan
     d: float = math.nan
+    exponent: float = 1.5  #: Beverloo's: 3/2 (slot), 5/2 (circle)
     message: str = ""
 
 
@@ -87,7 +90,7 @@ def cells_for(orifice: float, cell_size: float) -> int:
     return round(n)
 
 
-def run_one(src: Path, dst: Path, orifice: float, cells: int) -> SiloRun:
+def run_one(src: Path, dst: Path, orifice: float, cells: int, geometry: str | None = None) -> SiloRun:
     """Clone ``src`` to ``dst`` and run its Allrun for one orifice."""
     clone_case(src, dst, overwrite=True)
     t0 = time.perf_counter()
@@ -95,7 +98,8 @@ def run_one(src: Path, dst: Path, orifice: float, cells: int) -> SiloRun:
     logfile = dst.parent / f"{dst.name}.log"
     with open(logfile, "w") as log:
         proc = subprocess.run(
-            ["./Allrun", "-orifice", f"{orifice:g}", "-cells", str(cells)],
+            ["./Allrun", "-orifice", f"{orifice:g}", "-cells", str(cells)]
+            + (["-geometry", geometry] if geometry else []),
             cwd=dst,
             stdout=log,
             stderr=subprocess.STDOUT,
@@ -108,14 +112,16 @@ def run_one(src: Path, dst: Path, orifice: float, cells: int) -> SiloRun:
             out.rate, out.unsteadiness = float(rows[RATE]["simulated"]), float(rows[RATE]["error"])
         out.passed = all(r["passed"] for r in rows.values())
         s = silo.read_silo(dst)
-        out.g, out.d = s.g, s.d
+        out.g, out.d, out.exponent = s.g, s.d, s.exponent
     if proc.returncode != 0:
         tail = logfile.read_text(errors="replace").strip().splitlines()[-1:]
         out.message = tail[0] if tail else f"Allrun exit {proc.returncode}"
     return out
 
 
-def sweep(src: Path, outdir: Path, orifices: list[float], cell_size: float, jobs: int = 2) -> list[SiloRun]:
+def sweep(
+    src: Path, outdir: Path, orifices: list[float], cell_size: float, jobs: int = 2, geometry: str | None = None
+) -> list[SiloRun]:
     """Run every orifice (``jobs`` Allruns at a time); results in the order of ``orifices``."""
     from tqdm import tqdm
 
@@ -127,7 +133,8 @@ def sweep(src: Path, outdir: Path, orifices: list[float], cell_size: float, jobs
         tqdm(total=len(orifices), desc="silo", unit="case") as bar,
     ):
         futures = {
-            pool.submit(run_one, src, outdir / f"D{D:g}", D, cells_for(D, cell_size)): i for i, D in enumerate(orifices)
+            pool.submit(run_one, src, outdir / f"D{D:g}", D, cells_for(D, cell_size), geometry): i
+            for i, D in enumerate(orifices)
         }
         for fut in as_completed(futures):
             results[futures[fut]] = fut.result()
@@ -135,8 +142,9 @@ def sweep(src: Path, outdir: Path, orifices: list[float], cell_size: float, jobs
     return [r for r in results if r is not None]
 
 
-def fit_beverloo(D: np.ndarray, Q: np.ndarray, d: float, g: float) -> BeverlooFit:
-    """Least squares of ``Q = C sqrt(g) (D - k d)^(3/2)`` (``D`` in grain diameters, ``Q`` in m2/s).
+def fit_beverloo(D: np.ndarray, Q: np.ndarray, d: float, g: float, n: float = 1.5) -> BeverlooFit:
+    """Least squares of ``Q = C sqrt(g) (D - k d)^n`` (``D`` in grain diameters; ``Q`` in m2/s for a
+    slot, ``n = 3/2``, in m3/s for a circle, ``n = 5/2``).
 
     Raises
     ------
@@ -150,7 +158,7 @@ def fit_beverloo(D: np.ndarray, Q: np.ndarray, d: float, g: float) -> BeverlooFi
         raise ValueError(f"{D.size} orifices: Beverloo's two constants need at least 3")
 
     def form(D, C, k):
-        return C * math.sqrt(g) * (np.maximum(D - k, 1e-12) * d) ** 1.5
+        return C * math.sqrt(g) * (np.maximum(D - k, 1e-12) * d) ** n
 
     (C, k), cov = curve_fit(form, D, Q, p0=(1.0, 1.0))
     err = np.sqrt(np.diag(cov))
@@ -169,11 +177,11 @@ def fit_beverloo(D: np.ndarray, Q: np.ndarray, d: float, g: float) -> BeverlooFi
 
 def table(runs: list[SiloRun], fit: BeverlooFit | None) -> str:
     lines = [
-        "| D / d | cells across D | Q [m2/s] | quarters' spread | C at k = 0 | validation | wall [s] |",
+        "| D / d | cells across D | Q | quarters' spread | C at k = 0 | validation | wall [s] |",
         "|---|---|---|---|---|---|---|",
     ]
     for r in runs:
-        c0 = r.rate / (math.sqrt(r.g) * (r.orifice * r.d) ** 1.5) if math.isfinite(r.rate) else math.nan
+        c0 = r.rate / (math.sqrt(r.g) * (r.orifice * r.d) ** r.exponent) if math.isfinite(r.rate) else math.nan
         lines.append(
             f"| {r.orifice:g} | {r.cells} | {r.rate:.5g} | {100 * r.unsteadiness:.2f} % | {c0:.4g} | "
             f"{'pass' if r.passed else 'FAIL ' + r.message} | {r.wall_time:.0f} |"
@@ -181,8 +189,8 @@ def table(runs: list[SiloRun], fit: BeverlooFit | None) -> str:
     if fit is not None:
         lines += [
             "",
-            f"Beverloo Q = C sqrt(g) (D - k d)^(3/2): C = {fit.C:.4g} +- {fit.C_err:.2g}, k = {fit.k:.3g} +- "
-            f"{fit.k_err:.2g} d (largest residual {100 * fit.max_residual:.2g} %); at k = 1.5: C = "
+            f"Beverloo Q = C sqrt(g) (D - k d)^{runs[0].exponent:g}: C = {fit.C:.4g} +- {fit.C_err:.2g}, "
+            f"k = {fit.k:.3g} +- {fit.k_err:.2g} d (largest residual {100 * fit.max_residual:.2g} %); at k = 1.5: C = "
             f"{fit.C_at_k15:.4g} (largest residual {100 * fit.max_residual_k15:.2g} %); exponent at k = 0: "
             f"{fit.exponent_k0:.4g}",
         ]
@@ -200,17 +208,17 @@ def plot(runs: list[SiloRun], fit: BeverlooFit | None, path: Path) -> Path:
     Q = np.array([r.rate for r in ok])
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
     if ok:
-        d, g = ok[0].d, ok[0].g
-        scale = math.sqrt(g * d**3)
+        d, g, n = ok[0].d, ok[0].g, ok[0].exponent
+        scale = math.sqrt(g) * d**n
         ax[0].plot(D, Q / scale, "o", label="granularInterFoam")
-        ax[1].plot(D, Q / (math.sqrt(g) * (D * d) ** 1.5), "o", label="Q / (sqrt(g) D^(3/2))")
+        ax[1].plot(D, Q / (math.sqrt(g) * (D * d) ** n), "o", label=f"Q / (sqrt(g) D^{n:g})")
         if fit is not None:
             Ds = np.linspace(0.6 * D.min(), 1.15 * D.max(), 100)
-            ax[0].plot(Ds, fit.C * (Ds - fit.k) ** 1.5, "-", label=f"fit: C = {fit.C:.3f}, k = {fit.k:.2f}")
-            ax[0].plot(Ds, fit.C_at_k15 * (Ds - 1.5) ** 1.5, "--", label=f"k = 1.5: C = {fit.C_at_k15:.3f}")
-            ax[1].plot(Ds, fit.C * ((Ds - fit.k) / Ds) ** 1.5, "-", label=f"the fit (k = {fit.k:.2f})")
+            ax[0].plot(Ds, fit.C * (Ds - fit.k) ** n, "-", label=f"fit: C = {fit.C:.3f}, k = {fit.k:.2f}")
+            ax[0].plot(Ds, fit.C_at_k15 * (Ds - 1.5) ** n, "--", label=f"k = 1.5: C = {fit.C_at_k15:.3f}")
+            ax[1].plot(Ds, fit.C * ((Ds - fit.k) / Ds) ** n, "-", label=f"the fit (k = {fit.k:.2f})")
     ax[0].set_xlabel("D / d")
-    ax[0].set_ylabel("Q / sqrt(g d^3)")
+    ax[0].set_ylabel("Q / (sqrt(g) d^n)")
     ax[0].legend(fontsize=8)
     ax[0].set_title("discharge rate against the orifice")
     ax[1].set_xlabel("D / d")
@@ -243,6 +251,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--jobs", type=int, default=min(2, os.cpu_count() or 1), help="Allruns at a time (default: 2; each is serial)"
     )
+    parser.add_argument(
+        "--geometry",
+        choices=("planar", "axisymmetric"),
+        default=None,
+        help="the Allrun's -geometry (default: the case's siloParameters, planar)",
+    )
     parser.add_argument("--output", type=Path, default=Path("silo-sweep"), help="folder for the clones and results")
 
 
@@ -259,10 +273,12 @@ def run(args: argparse.Namespace) -> int:
         raise CommandError(f"--jobs {args.jobs}: need at least 1 Allrun at a time")
     for D in args.orifice:
         cells_for(D, args.cell_size)
-    runs = sweep(args.case, args.output, list(args.orifice), args.cell_size, args.jobs)
+    runs = sweep(args.case, args.output, list(args.orifice), args.cell_size, args.jobs, args.geometry)
     ok = [r for r in runs if math.isfinite(r.rate)]
     fit = (
-        fit_beverloo(np.array([r.orifice for r in ok]), np.array([r.rate for r in ok]), ok[0].d, ok[0].g)
+        fit_beverloo(
+            np.array([r.orifice for r in ok]), np.array([r.rate for r in ok]), ok[0].d, ok[0].g, ok[0].exponent
+        )
         if len(ok) >= 3
         else None
     )

@@ -1,23 +1,25 @@
-"""Validation of ``tutorials/silo``: a flat-bottomed planar silo discharging through a slot.
+"""Validation of ``tutorials/silo``: a flat-bottomed silo discharging through its floor.
 
-The case is half of the silo (a symmetry plane through the orifice's middle); Allrun writes
+Two geometries (``siloGeometry`` of ``constant/silo``): ``planar``, a slot orifice, the case half of
+the silo (a symmetry plane through the orifice's middle, one cell deep ``dz``); ``axisymmetric``,
+a circular orifice, the case a wedge of ``wedgeAngle`` about the axis. Allrun writes
 ``constant/silo`` (the orifice ``D``, the width ``W`` the mesh holds, the fill ``Hf``, the grain
-``d``, the cell size, the time unit ``T = W Hf / (sqrt(g) D^(3/2))``). The solver logs, every
-step, the grains' volume still in the silo (``volIntegrate(silo) of alpha.granular``, the cells
-above the floor). The discharge rate is the slope of that volume, across the full width and per
-unit depth:
+``d``, the cell size, the time unit). The solver logs, every step, the grains' volume still in
+the silo (``volIntegrate(silo) of alpha.granular``, the cells above the floor). The discharge rate
+is the slope of that volume, for the whole silo:
 
-    Q = -2 dV/dt / dz   [m2/s]   (mass rate per unit depth: rho_b Q)
+    planar:        Q = -2 dV/dt / dz          [m2/s, per unit depth]
+    axisymmetric:  Q = -(pi / tan(wedge/2)) dV/dt  [m3/s]           (mass rate: rho_b Q)
 
 fitted (least squares, a straight line) over the steady stage: from ``window[0]`` to
-``window[1]`` of the fill drained. Beverloo's law for a slot, ``Q = C sqrt(g) (D - k d)^(3/2)``
-(Beverloo, Leniger & van de Velde 1961; Mankoc et al. 2007 for slots), has two fitted constants;
-one orifice cannot fit both, so the note gives ``C`` at ``k = 0`` and ``k = 1.5``, and the sweep
-over orifices (docs/silo.md) fits them.
+``window[1]`` of the fill drained. Beverloo's law, ``Q = C sqrt(g) (D - k d)^n`` with ``n = 3/2``
+for a slot and ``5/2`` for a circle (Beverloo, Leniger & van de Velde 1961; Mankoc et al. 2007),
+has two fitted constants; one orifice cannot fit both, so the note gives ``C`` at ``k = 0`` and
+``k = 1.5``, and ``ektfoam silo-sweep`` over orifices fits them (docs/silo.md).
 
 Checks:
 
-- the fill: the grains in the silo at ``t = 0`` against ``W/2 Hf dz``, within ``mass``;
+- the fill: the grains in the case at ``t = 0`` against :attr:`Silo.fill`, within ``mass``;
 - the run drained past the window's end (else the steady stage was not seen);
 - the rate steady: the rate fitted on each quarter of the window within ``steady`` of the
   whole window's (a clepsydra, whose rate falls with the head, fails it);
@@ -41,15 +43,16 @@ from .column_collapse import PHASE, _times, solver_log
 from .report import Check
 from .spec import tolerances
 
-__all__ = ["Silo", "Discharge", "read_silo", "volume_history", "discharge", "validate", "plot_discharge"]
+__all__ = ["RATE", "Silo", "Discharge", "read_silo", "volume_history", "discharge", "validate", "plot_discharge"]
 
 DEFAULTS = {"steady": 0.02, "restSpeed": 1e-5, "mass": 0.01}
+RATE = "discharge rate Q, quarters"  #: the check's name (ektfoam silo-sweep reads it)
 WINDOW = (0.15, 0.6)
 
 
 @dataclass(frozen=True)
 class Silo:
-    """The sizes Allrun wrote to ``constant/silo`` [m, s]."""
+    """The sizes Allrun wrote to ``constant/silo`` [m, s, rad]."""
 
     D: float
     W: float
@@ -59,11 +62,34 @@ class Silo:
     dz: float
     g: float
     T: float
+    geometry: str = "planar"
+    wedge: float = 0.0  #: the wedge's angle (axisymmetric) [rad]
+
+    @property
+    def axisymmetric(self) -> bool:
+        return self.geometry == "axisymmetric"
 
     @property
     def fill(self) -> float:
-        """Grains in the half silo at t = 0 [m3]."""
+        """Grains in the case at t = 0 [m3]: half the planar silo, or the wedge's sector."""
+        if self.axisymmetric:
+            return math.tan(0.5 * self.wedge) * (0.5 * self.W) ** 2 * self.Hf
         return 0.5 * self.W * self.Hf * self.dz
+
+    @property
+    def to_rate(self) -> float:
+        """-dV/dt of the case times this is the whole silo's Q."""
+        # the wedge's faces are planes at z = +-r tan(wedge/2): a ring's share is tan(wedge/2)/pi
+        return math.pi / math.tan(0.5 * self.wedge) if self.axisymmetric else 2 / self.dz
+
+    @property
+    def exponent(self) -> float:
+        """Beverloo's exponent: 3/2 for a slot, 5/2 for a circle."""
+        return 2.5 if self.axisymmetric else 1.5
+
+    @property
+    def rate_unit(self) -> str:
+        return "m3/s" if self.axisymmetric else "m2/s"
 
 
 def read_silo(case: str | Path) -> Silo:
@@ -73,7 +99,15 @@ def read_silo(case: str | Path) -> Silo:
         raise FileNotFoundError(f"{path}: no silo sizes (written by the silo tutorial's Allrun)")
     raw = dictionary(path)
     get = {k: as_float(raw[k], f"{path}: {k}") for k in ("D", "W", "Hf", "d", "dx", "dz", "g", "timeScale")}
-    return Silo(get["D"], get["W"], get["Hf"], get["d"], get["dx"], get["dz"], get["g"], get["timeScale"])
+    geometry = str(raw.get("siloGeometry", "planar"))
+    if geometry not in ("planar", "axisymmetric"):
+        raise ValueError(f"{path}: siloGeometry = {geometry}: legal is planar or axisymmetric")
+    wedge = math.radians(as_float(raw.get("wedgeAngle", 0), f"{path}: wedgeAngle"))
+    if geometry == "axisymmetric" and not wedge > 0:
+        raise ValueError(f"{path}: wedgeAngle = {math.degrees(wedge):g}: must be > 0 for the axisymmetric silo")
+    return Silo(
+        get["D"], get["W"], get["Hf"], get["d"], get["dx"], get["dz"], get["g"], get["timeScale"], geometry, wedge
+    )
 
 
 def volume_history(log: str | Path) -> tuple[np.ndarray, np.ndarray]:
@@ -93,8 +127,8 @@ def volume_history(log: str | Path) -> tuple[np.ndarray, np.ndarray]:
 class Discharge:
     """The rate fitted over the steady window, and over each of its quarters."""
 
-    rate: float  #: Q across the full width, per unit depth [m2/s]
-    quarters: tuple[float, ...]  #: the same over each quarter of the window [m2/s]
+    rate: float  #: Q of the whole silo [m2/s per unit depth, planar; m3/s, axisymmetric]
+    quarters: tuple[float, ...]  #: the same over each quarter of the window
     t_window: tuple[float, float]  #: [s]
     drained_end: float  #: fraction of the fill drained at the end of the run
 
@@ -108,9 +142,11 @@ def _slope(t: np.ndarray, v: np.ndarray) -> float:
     return float(np.polyfit(t, v, 1)[0])
 
 
-def discharge(t: np.ndarray, V: np.ndarray, fill: float, dz: float, window: tuple[float, float] = WINDOW) -> Discharge:
-    """Fit the rate of a half silo's volume history ``V(t)`` [m3] over ``window`` (fractions of
-    ``fill`` drained); ``dz`` the mesh's depth.
+def discharge(
+    t: np.ndarray, V: np.ndarray, fill: float, to_rate: float, window: tuple[float, float] = WINDOW
+) -> Discharge:
+    """Fit the rate of the case's volume history ``V(t)`` [m3] over ``window`` (fractions of
+    ``fill`` drained); the whole silo's rate is ``-dV/dt to_rate`` (:attr:`Silo.to_rate`).
 
     Raises
     ------
@@ -133,9 +169,9 @@ def discharge(t: np.ndarray, V: np.ndarray, fill: float, dz: float, window: tupl
     quarters = []
     for a, b in itertools.pairwise(edges):
         q = (ts >= a) & (ts <= b)
-        quarters.append(-2 * _slope(ts[q], vs[q]) / dz if q.sum() >= 2 else math.nan)
+        quarters.append(-to_rate * _slope(ts[q], vs[q]) if q.sum() >= 2 else math.nan)
     return Discharge(
-        rate=-2 * _slope(ts, vs) / dz,
+        rate=-to_rate * _slope(ts, vs),
         quarters=tuple(quarters),
         t_window=(float(ts[0]), float(ts[-1])),
         drained_end=float(drained[-1]),
@@ -183,11 +219,12 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
     window = _window(spec)
     silo = read_silo(case)
     t, V = volume_history(solver_log(case))
-    dis = discharge(t, V, silo.fill, silo.dz, window)
+    dis = discharge(t, V, silo.fill, silo.to_rate, window)
     v0 = math.sqrt(silo.g * silo.D)
     _, med = corner_speeds(case, silo, dis.t_window)
     when = f"t = {dis.t_window[0]:.3g} .. {dis.t_window[1]:.3g} s ({window[0]:g} .. {window[1]:g} of the fill drained)"
-    beverloo = {k: dis.rate / (math.sqrt(silo.g) * (silo.D - k * silo.d) ** 1.5) for k in (0.0, 1.5)}
+    n = silo.exponent
+    beverloo = {k: dis.rate / (math.sqrt(silo.g) * (silo.D - k * silo.d) ** n) for k in (0.0, 1.5)}
     checks = [
         Check(
             "fill: grains in the silo at t = 0 [m3]",
@@ -195,7 +232,8 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
             silo.fill,
             abs(float(V[0]) / silo.fill - 1),
             tol["mass"],
-            note="volIntegrate(silo) of the first step against W/2 H_fill dz",
+            note="volIntegrate(silo) of the first step against "
+            + ("the wedge tan(wedge/2) (W/2)^2 H_fill" if silo.axisymmetric else "W/2 H_fill dz"),
         ),
         Check(
             "fill drained at the end",
@@ -206,14 +244,16 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
             note="the run must pass the steady window's end",
         ),
         Check(
-            "discharge rate Q [m2/s], quarters",
+            RATE,
             dis.rate,
             dis.rate,
             dis.unsteadiness,
             tol["steady"],
-            note=f"Q = -2 dV/dt / dz fitted over {when}; quarters "
+            note=f"Q [{silo.rate_unit}] = "
+            + ("-(pi / tan(wedge/2)) dV/dt" if silo.axisymmetric else "-2 dV/dt / dz")
+            + f" fitted over {when}; quarters "
             + ", ".join(f"{q:.5g}" for q in dis.quarters)
-            + f"; Beverloo Q = C sqrt(g) (D - k d)^(3/2), D = {silo.D / silo.d:.4g} d: C = {beverloo[0.0]:.4g} "
+            + f"; Beverloo Q = C sqrt(g) (D - k d)^{n:g}, D = {silo.D / silo.d:.4g} d: C = {beverloo[0.0]:.4g} "
             f"(k = 0), {beverloo[1.5]:.4g} (k = 1.5)",
         ),
         Check(
@@ -248,16 +288,16 @@ def plot_discharge(
     ax[0].axvspan(*dis.t_window, color="0.9")
     ax[0].set_xlabel("t [s]")
     ax[0].set_ylabel("fill drained")
-    ax[0].set_title(f"D = {silo.D / silo.d:.3g} d, W = {silo.W / silo.d:.3g} d")
+    ax[0].set_title(f"{silo.geometry}: D = {silo.D / silo.d:.3g} d, W = {silo.W / silo.d:.3g} d")
     # the rate over a sliding tenth of the window
     n = max(5, int(0.1 * np.sum((t >= dis.t_window[0]) & (t <= dis.t_window[1]))))
     if t.size > 2 * n:
-        q = -2 * (V[2 * n :] - V[: -2 * n]) / (t[2 * n :] - t[: -2 * n]) / silo.dz
+        q = -silo.to_rate * (V[2 * n :] - V[: -2 * n]) / (t[2 * n :] - t[: -2 * n])
         ax[1].plot(t[n:-n], q, label="sliding fit")
-    ax[1].axhline(dis.rate, color="k", ls="--", label=f"window fit {dis.rate:.4g} m2/s")
+    ax[1].axhline(dis.rate, color="k", ls="--", label=f"window fit {dis.rate:.4g} {silo.rate_unit}")
     ax[1].axvspan(*dis.t_window, color="0.9")
     ax[1].set_xlabel("t [s]")
-    ax[1].set_ylabel("Q [m2/s]")
+    ax[1].set_ylabel(f"Q [{silo.rate_unit}]")
     ax[1].legend(fontsize=8)
     times = [x for x in _times(case) if dis.t_window[0] <= float(x) <= dis.t_window[1]]
     if times:

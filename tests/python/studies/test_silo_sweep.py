@@ -16,6 +16,7 @@ def _beverloo(D, C, k):
     return C * math.sqrt(G) * ((np.asarray(D, float) - k) * D_GRAIN) ** 1.5
 
 
+@pytest.mark.filterwarnings("ignore:Covariance of the parameters could not be estimated")  # exact data
 def test_the_fit_recovers_beverloo_constants():
     D = np.array([10.0, 14, 20, 30])
     fit = ss.fit_beverloo(D, _beverloo(D, 0.7, 1.4), D_GRAIN, G)
@@ -51,3 +52,23 @@ def test_table_shows_each_orifice_and_the_fit():
     text = ss.table(runs, fit)
     assert text.count("| pass |") == 4
     assert "C = 1.36" in text and "k = 0.2" in text
+
+
+def test_the_command_refuses_what_it_cannot_run(tmp_path):
+    import argparse
+
+    parser = argparse.ArgumentParser()
+    ss.add_arguments(parser)
+    with pytest.raises(CommandError, match="not a silo case"):
+        ss.run(parser.parse_args([str(tmp_path)]))
+    case = tmp_path / "silo"
+    (case / "constant").mkdir(parents=True)
+    (case / "constant" / "siloParameters").write_text("orifice 20;\n")
+    for argv, words in ((["--orifice", "4", "20"], ">= 5 grain diameters"),
+                        (["--orifice", "20", "20", "12"], "each orifice once"),
+                        (["--cell-size", "0"], "must be > 0"),
+                        (["--jobs", "0"], "at least 1"),
+                        (["--orifice", "14"], "even integer")):
+        with pytest.raises(CommandError, match=words):
+            ss.run(parser.parse_args([str(case), "--output", str(tmp_path / "out"), *argv]))
+    assert not (tmp_path / "out").exists()   # nothing started

@@ -79,3 +79,20 @@ def test_beverloo_constant_of_the_note_by_hand():
     g, D, d, Q = 9.81, 0.02, 1e-3, 1.19e-2
     assert Q / (math.sqrt(g) * D ** 1.5) == pytest.approx(1.343, abs=1e-3)
     assert Q / (math.sqrt(g) * (D - 1.5 * d) ** 1.5) == pytest.approx(1.510, abs=1e-3)
+
+
+@pytest.mark.parametrize("theta", [30.0, 45.0, 60.0])
+def test_stagnant_angle_of_a_zone_drawn_by_hand(theta):
+    # a silo of W = 100 mm, D = 20 mm on 0.5 mm cells; the grains are still below the line
+    # y = (x - D/2) tan(theta) from the orifice's edge, and move at 1 m/s above it
+    s = silo.Silo(D=0.02, W=0.1, Hf=0.15, d=1e-3, dx=5e-4, dz=5e-4, g=9.81, T=1.0)
+    xs = np.arange(0, 0.05, 5e-4) + 2.5e-4
+    ys = np.arange(0, 0.15, 5e-4) + 2.5e-4
+    X, Y = np.meshgrid(xs, ys, indexing="ij")
+    C = np.vstack([X.ravel(), Y.ravel(), np.zeros(X.size)])
+    still = C[1] < (C[0] - s.D / 2) * math.tan(math.radians(theta))
+    speed = np.where(still, 0.0, 1.0)
+    angle = silo.stagnant_angle(C, speed, np.ones(C.shape[1]), s, threshold=1e-3)
+    assert angle == pytest.approx(theta, abs=1.0)
+    # nothing still: no angle
+    assert math.isnan(silo.stagnant_angle(C, np.ones(C.shape[1]), np.ones(C.shape[1]), s, 1e-3))

@@ -25,7 +25,8 @@ Checks:
   whole window's (a clepsydra, whose rate falls with the head, fails it);
 - the static corner at rest: the median speed of the grains (``alpha > 0.99``) in the corner
   between the floor and the wall (the square of side ``(W - D)/5`` there), at every written
-  time inside the window, below ``restSpeed sqrt(g D)`` (the criterion of docs/rest.md).
+  time inside the window, below ``restSpeed sqrt(g D)`` (the criterion of docs/rest.md); its
+  note gives the stagnant zone's angle (:func:`stagnant_angle`) at two thresholds of the speed.
 """
 
 from __future__ import annotations
@@ -43,7 +44,17 @@ from .column_collapse import PHASE, _times, solver_log
 from .report import Check
 from .spec import tolerances
 
-__all__ = ["RATE", "Silo", "Discharge", "read_silo", "volume_history", "discharge", "validate", "plot_discharge"]
+__all__ = [
+    "RATE",
+    "Silo",
+    "Discharge",
+    "read_silo",
+    "volume_history",
+    "discharge",
+    "stagnant_angle",
+    "validate",
+    "plot_discharge",
+]
 
 DEFAULTS = {"steady": 0.02, "restSpeed": 1e-5, "mass": 0.01}
 RATE = "discharge rate Q, quarters"  #: the check's name (ektfoam silo-sweep reads it)
@@ -212,6 +223,32 @@ def corner_speeds(case: Path, silo: Silo, t_window: tuple[float, float]) -> tupl
     return np.array(times), np.array(medians)
 
 
+def stagnant_angle(C: np.ndarray, speed: np.ndarray, alpha: np.ndarray, silo: Silo, threshold: float) -> float:
+    """The angle [deg] from the floor of the stagnant zone's top: in each column between the
+    orifice's edge and the wall, the height up to which the grains (``alpha > 0.99``) move slower
+    than ``threshold`` [m/s] without a break from the floor; a straight line through those heights
+    against the distance from the orifice's edge, by least squares through the edge. A mu(I)
+    continuum has no sharp static boundary (the speed decays into the zone), so the angle depends
+    on the threshold; nan when fewer than 3 columns have a zone."""
+    x = np.round(C[0], 12)
+    xs = np.unique(x[(C[0] > silo.D / 2) & (C[0] < silo.W / 2)])
+    r, h = [], []
+    for xc in xs:
+        col = (x == xc) & (C[1] > 0)
+        order = np.argsort(C[1][col])
+        y, v, a = C[1][col][order], speed[col][order], alpha[col][order]
+        slow = (v < threshold) & (a > 0.99)
+        if not slow.size or not slow[0]:
+            continue
+        top = int(np.argmin(slow)) if not slow.all() else slow.size
+        r.append(xc - silo.D / 2)
+        h.append(y[top - 1] + 0.5 * silo.dx)
+    if len(r) < 3:
+        return math.nan
+    r_, h_ = np.array(r), np.array(h)
+    return float(math.degrees(math.atan(np.sum(r_ * h_) / np.sum(r_ * r_))))
+
+
 def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
     """The discharge of the latest run of ``case`` (module docstring)."""
     case = Path(case)
@@ -222,6 +259,15 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
     dis = discharge(t, V, silo.fill, silo.to_rate, window)
     v0 = math.sqrt(silo.g * silo.D)
     _, med = corner_speeds(case, silo, dis.t_window)
+    # the stagnant zone's angle at the window's middle, for two thresholds of the speed
+    mids = [x for x in _times(case) if dis.t_window[0] <= float(x) <= dis.t_window[1]]
+    angles = {}
+    if mids:
+        name = mids[len(mids) // 2]
+        C = cell_centres(case, "0")
+        speed = np.linalg.norm(vector_field(case, name, "U", C.shape[1]), axis=0)
+        alpha = scalar_field(case, name, PHASE, C.shape[1])
+        angles = {f: stagnant_angle(C, speed, alpha, silo, f * v0) for f in (1e-2, 1e-3)}
     when = f"t = {dis.t_window[0]:.3g} .. {dis.t_window[1]:.3g} s ({window[0]:g} .. {window[1]:g} of the fill drained)"
     n = silo.exponent
     beverloo = {k: dis.rate / (math.sqrt(silo.g) * (silo.D - k * silo.d) ** n) for k in (0.0, 1.5)}
@@ -264,7 +310,8 @@ def validate(case: Path, spec: dict[str, Any], outdir: Path) -> list[Check]:
             tol["restSpeed"],
             unit="sqrt(g D)",
             note=f"largest median |U| of the grains (alpha > 0.99) in the corner square of side (W - D)/5, "
-            f"{med.size} written times of the window",
+            f"{med.size} written times of the window; the stagnant zone's top from the floor at the window's "
+            "middle: " + ", ".join(f"{a:.3g} deg (|U| < {f:g} sqrt(g D))" for f, a in angles.items()),
         ),
     ]
     plot_discharge(case, silo, t, V, dis, outdir / "silo_discharge.png", window)
